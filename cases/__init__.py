@@ -1,0 +1,1 @@
+"""Case files of the registry (TOML), installed as taichi_slosh.cases."""

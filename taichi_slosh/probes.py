@@ -1,0 +1,86 @@
+"""Probes, sampled in Taichi kernels on the solver's grids.
+
+- wave gauge: free-surface elevation above the still level at x (tank frame). The surface
+  is the highest point on the vertical line x where the fluid's Shepard colour
+  sum_j V_j W(x - x_j) is at least 1/2; the line is sampled every dx/4.
+- pressure probe: the Shepard-normalised pressure at the point over fluid and virtual
+  particles, so a probe on a wall reads the wall face itself. A point the fluid does not
+  reach (fluid colour below 0.1) reads 0 Pa.
+"""
+
+import numpy as np
+import taichi as ti
+
+from .settings import Case
+from .solver.kernel import kernel_value
+from .solver.step import Solver
+
+WAVE_GAUGE, PRESSURE = 0, 1
+
+
+@ti.data_oriented
+class ProbeSet:
+    def __init__(self, case: Case, solver: Solver):
+        self.solver = solver
+        self.names = [p.name for p in case.probes]
+        self.kinds = [p.kind for p in case.probes]
+        self.n = len(case.probes)
+        self.still_level = case.still_level
+        self.step = case.numerics.dx / 4.0
+        self.samples = int(np.ceil(case.tank.height / self.step)) + 1
+        self.kind = ti.field(ti.i32, self.n)
+        self.point = ti.Vector.field(2, float, self.n)
+        self.value = ti.field(float, self.n)
+        self.kind.from_numpy(np.array([WAVE_GAUGE if k == "wave_gauge" else PRESSURE for k in self.kinds], np.int32))
+        self.point.from_numpy(np.array([[p.x, p.y] for p in case.probes], float))
+
+    @ti.func
+    def fluid_sums(self, x):
+        s = self.solver
+        colour, pressure = 0.0, 0.0
+        c = s.fluid_grid.cell_coords(x)
+        for off in range(9):
+            begin, end = s.fluid_grid.cell_range(c + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for j in range(begin, end):
+                r = (x - s.fluid.x[j]).norm()
+                if r < s.support:
+                    wv = kernel_value(r, s.h) * s.fluid.mass[j] / s.fluid.rho[j]
+                    colour += wv
+                    pressure += wv * s.pressure(s.fluid.rho[j])
+        return colour, pressure
+
+    @ti.kernel
+    def sample(self):
+        s = self.solver
+        for k in range(self.n):
+            self.value[k] = -1.0e30 if self.kind[k] == WAVE_GAUGE else 0.0
+        for k, m in ti.ndrange(self.n, self.samples):
+            if self.kind[k] == WAVE_GAUGE:
+                y = m * self.step
+                colour, _ = self.fluid_sums(ti.Vector([self.point[k][0], y]))
+                if colour >= 0.5:
+                    ti.atomic_max(self.value[k], y)
+        for k in range(self.n):
+            if self.kind[k] == WAVE_GAUGE:
+                self.value[k] = ti.max(self.value[k], 0.0) - self.still_level
+            else:
+                x = self.point[k]
+                colour, weight, pressure = 0.0, 0.0, 0.0
+                colour, pressure = self.fluid_sums(x)
+                weight = colour
+                c = s.wall_grid.cell_coords(x)
+                for off in range(9):
+                    begin, end = s.wall_grid.cell_range(c + ti.Vector([off // 3 - 1, off % 3 - 1]))
+                    for b in range(begin, end):
+                        r = (x - s.walls.x[b]).norm()
+                        # the point may lie on the face itself: allow a hair behind it
+                        if r < s.support and (x - s.walls.x[b]).dot(s.walls.normal[b]) > s.walls.depth[b] - 1e-6 * s.dx - s.walls.reach[b]:
+                            wv = kernel_value(r, s.h) * s.walls.mass[b] / s.walls.rho[b]
+                            weight += wv
+                            pressure += wv * s.walls.p[b]
+                if colour >= 0.1:
+                    self.value[k] = pressure / weight
+
+    def read(self) -> np.ndarray:
+        self.sample()
+        return self.value.to_numpy()

@@ -1,0 +1,441 @@
+"""Case settings: plain dataclasses, their parsing from dicts (TOML) and their validation.
+
+Nothing here imports Taichi, so a bad case is rejected before any compilation.
+Units are SI throughout; angles in case files are in degrees.
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+
+class CaseError(ValueError):
+    """A case or option is out of range. The message names the field and the allowed range."""
+
+
+@dataclass
+class Tank:
+    length: float  # m, interior, x from the left wall
+    height: float  # m, interior, y from the bottom
+
+
+@dataclass
+class FluidBlock:
+    """Liquid resting on the bottom between x_min and x_max up to `height`.
+
+    A full-length block is a still fill; a shorter one is a dam-break column. An optional
+    standing-wave perturbation `wave_amplitude * cos(wave_mode * pi * (x - x_min) / width)`
+    of the surface starts a free oscillation.
+    """
+    height: float
+    x_min: float = 0.0
+    x_max: Optional[float] = None  # None: the tank's length
+    wave_amplitude: float = 0.0
+    wave_mode: int = 1
+
+
+@dataclass
+class Baffle:
+    """A vertical plate standing on the bottom at x, fluid on both sides."""
+    x: float
+    height: float
+    thickness: float = 0.0  # 0: a thin plate
+
+
+@dataclass
+class Harmonic:
+    """value(t) = amplitude * sin(2 pi t / period + phase); pitch amplitudes in radians."""
+    amplitude: float
+    period: float
+    phase: float = 0.0
+
+
+@dataclass
+class Motion:
+    surge: Optional[Harmonic] = None  # m, horizontal in the lab
+    pitch: Optional[Harmonic] = None  # rad, counter-clockwise
+    centre: tuple = (0.0, 0.0)        # rotation centre in the tank frame, m
+
+    @property
+    def moving(self) -> bool:
+        return self.surge is not None or self.pitch is not None
+
+
+@dataclass
+class Probe:
+    name: str
+    kind: str          # "wave_gauge" | "pressure"
+    x: float
+    y: float = 0.0     # pressure probes only
+
+
+@dataclass
+class Fluid:
+    density: float = 1000.0     # kg/m^3
+    viscosity: float = 1.0e-6   # kinematic, m^2/s
+    gravity: float = 9.81       # m/s^2, along -y of the still tank
+
+
+@dataclass
+class Numerics:
+    dx: float = 0.01                 # initial particle spacing, m
+    t_end: float = 1.0               # s
+    h_factor: float = 1.3            # smoothing length h = h_factor dx
+    cfl: float = 0.25                # dt <= cfl h / (c + |v|max)
+    force_factor: float = 0.25       # dt <= force_factor sqrt(h / |a|max)
+    viscous_factor: float = 0.125    # dt <= viscous_factor h^2 / nu
+    sound_speed: Optional[float] = None  # m/s; None: from Eq. (9)
+    density_variation: float = 0.01  # delta of Eq. (9)
+    precision: str = "f64"
+    probe_interval: float = 0.01     # s between probe samples
+    snapshot_interval: float = 0.1   # s between particle snapshots; 0: none
+
+
+@dataclass
+class Features:
+    """Which terms compile in. Presets set these; case files and --set override them."""
+    preset: str = "improved"
+    boundary: str = "coupled"          # "coupled" (repulsive + ghost, Eq. 25-30) | "repulsive"
+    interpolation: str = "shepard"     # virtual-particle values: "shepard" | "mls"
+    wall_hydrostatic: bool = True      # body-force term in the ghost pressure (Adami 2012)
+    density_correction_interval: int = 30  # steps between Shepard re-normalisations; 0: off
+    kgc: bool = True                   # kernel gradient correction, Eq. (16)-(17)
+    kgc_min_det: float = 0.2           # below this det(L^-1), fall back to the plain gradient
+    turbulence: bool = True            # RANS eddy viscosity, Eq. (20)-(24)
+    smagorinsky: float = 0.12          # C_s of Eq. (22)
+    isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2
+    density_diffusion: float = 0.0     # delta of the delta-SPH term; 0: off
+    artificial_viscosity: float = 0.0  # Monaghan's alpha; 0: off
+
+
+PRESETS: dict[str, dict[str, Any]] = {
+    # the paper's baseline: simple repulsive boundary, no corrections, no turbulence
+    "traditional": dict(boundary="repulsive", density_correction_interval=0, kgc=False,
+                        turbulence=False, density_diffusion=0.0, artificial_viscosity=0.02),
+    # all four of the paper's improvements
+    "improved": dict(boundary="coupled", density_correction_interval=30, kgc=True,
+                     turbulence=True, density_diffusion=0.0, artificial_viscosity=0.0),
+    # the coupled walls with delta-SPH density diffusion instead of periodic re-normalisation
+    "delta": dict(boundary="coupled", density_correction_interval=0, kgc=False,
+                  turbulence=False, density_diffusion=0.1, artificial_viscosity=0.01),
+}
+
+
+@dataclass
+class Case:
+    name: str
+    tank: Tank
+    fluid_blocks: list
+    description: str = ""
+    baffles: list = field(default_factory=list)
+    motion: Motion = field(default_factory=Motion)
+    probes: list = field(default_factory=list)
+    fluid: Fluid = field(default_factory=Fluid)
+    numerics: Numerics = field(default_factory=Numerics)
+    features: Features = field(default_factory=Features)
+
+    @property
+    def still_level(self) -> float:
+        """Mean fluid depth: the level the wave gauges measure from."""
+        area = sum(b.height * (block_x_max(b, self.tank) - b.x_min) for b in self.fluid_blocks)
+        return area / self.tank.length
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+def block_x_max(block: FluidBlock, tank: Tank) -> float:
+    return tank.length if block.x_max is None else block.x_max
+
+
+# ---------------------------------------------------------------------------------------
+# Parsing from plain dicts (a TOML file, or overrides)
+
+def _take(table: dict, cls, where: str, convert=None):
+    """Build dataclass `cls` from `table`, rejecting unknown keys by their dotted name."""
+    if not isinstance(table, dict):
+        raise CaseError(f"{where}: expected a table, got {type(table).__name__}")
+    names = {f.name: f for f in dataclasses.fields(cls)}
+    kwargs = {}
+    for key, value in table.items():
+        if key not in names:
+            raise CaseError(f"{where}.{key}: unknown field (known: {', '.join(names)})")
+        kwargs[key] = value
+    if convert:
+        kwargs = convert(kwargs)
+    try:
+        return cls(**kwargs)
+    except TypeError as err:
+        missing = [n for n, f in names.items() if n not in kwargs
+                   and f.default is dataclasses.MISSING
+                   and f.default_factory is dataclasses.MISSING]
+        raise CaseError(f"{where}: missing field(s) {', '.join(missing) or '?'} ({err})")
+
+
+def _harmonic(table: dict, where: str, angle: bool) -> Harmonic:
+    t = dict(table)
+    if "omega" in t:
+        if "period" in t:
+            raise CaseError(f"{where}: give period or omega, not both")
+        omega = _number(t.pop("omega"), f"{where}.omega")
+        if omega <= 0:
+            raise CaseError(f"{where}.omega: must be > 0 rad/s, got {omega}")
+        t["period"] = 2.0 * math.pi / omega
+    if angle:
+        if "amplitude" in t:
+            raise CaseError(f"{where}.amplitude: pitch amplitudes are given as amplitude_deg")
+        if "amplitude_deg" in t:
+            t["amplitude"] = math.radians(_number(t.pop("amplitude_deg"), f"{where}.amplitude_deg"))
+    if "phase_deg" in t:
+        t["phase"] = math.radians(_number(t.pop("phase_deg"), f"{where}.phase_deg"))
+    return _take(t, Harmonic, where)
+
+
+def _number(value, where: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise CaseError(f"{where}: expected a number, got {value!r}")
+    return float(value)
+
+
+def case_from_dict(data: dict, name: str = "case") -> Case:
+    data = dict(data)
+    known = {"name", "description", "tank", "fluid", "fluid_block", "baffle", "motion",
+             "probe", "numerics", "features"}
+    for key in data:
+        if key not in known:
+            raise CaseError(f"{key}: unknown section (known: {', '.join(sorted(known))})")
+    if "tank" not in data:
+        raise CaseError("tank: missing section [tank] with length and height")
+    if "fluid_block" not in data:
+        raise CaseError("fluid_block: missing, give at least one [[fluid_block]] with a height")
+    motion_table = dict(data.get("motion", {}))
+    motion = Motion()
+    for key, value in motion_table.items():
+        if key == "surge":
+            motion.surge = _harmonic(value, "motion.surge", angle=False)
+        elif key == "pitch":
+            motion.pitch = _harmonic(value, "motion.pitch", angle=True)
+        elif key == "centre":
+            if not (isinstance(value, (list, tuple)) and len(value) == 2):
+                raise CaseError("motion.centre: expected [x, y] in metres")
+            motion.centre = (_number(value[0], "motion.centre[0]"), _number(value[1], "motion.centre[1]"))
+        else:
+            raise CaseError(f"motion.{key}: unknown field (known: surge, pitch, centre)")
+    features = features_for(data.get("features", {}).get("preset", "improved"),
+                            {k: v for k, v in data.get("features", {}).items() if k != "preset"},
+                            "features")
+    return Case(
+        name=str(data.get("name", name)),
+        description=str(data.get("description", "")),
+        tank=_take(data["tank"], Tank, "tank"),
+        fluid_blocks=[_take(b, FluidBlock, f"fluid_block[{i}]") for i, b in enumerate(_list(data["fluid_block"], "fluid_block"))],
+        baffles=[_take(b, Baffle, f"baffle[{i}]") for i, b in enumerate(_list(data.get("baffle", []), "baffle"))],
+        motion=motion,
+        probes=[_take(p, Probe, f"probe[{i}]") for i, p in enumerate(_list(data.get("probe", []), "probe"))],
+        fluid=_take(data.get("fluid", {}), Fluid, "fluid"),
+        numerics=_take(data.get("numerics", {}), Numerics, "numerics"),
+        features=features,
+    )
+
+
+def _list(value, where):
+    if isinstance(value, dict):
+        return [value]
+    if not isinstance(value, list):
+        raise CaseError(f"{where}: expected a list of tables ([[{where}]])")
+    return value
+
+
+def features_for(preset: str, overrides: dict, where: str = "features") -> Features:
+    if preset not in PRESETS:
+        raise CaseError(f"{where}.preset: unknown preset {preset!r} (allowed: {', '.join(PRESETS)})")
+    base = dataclasses.asdict(Features())
+    base.update(PRESETS[preset])
+    base["preset"] = preset
+    for key, value in overrides.items():
+        if key not in base or key == "preset":
+            raise CaseError(f"{where}.{key}: unknown feature (known: {', '.join(k for k in base if k != 'preset')})")
+        base[key] = value
+    return Features(**base)
+
+
+def parse_value(text: str):
+    """A --set value: on/off/true/false, a number, or a word."""
+    low = text.strip().lower()
+    if low in ("on", "true", "yes"):
+        return True
+    if low in ("off", "false", "no"):
+        return False
+    for conv in (int, float):
+        try:
+            return conv(text)
+        except ValueError:
+            pass
+    return text.strip()
+
+
+def apply_overrides(case: Case, preset: Optional[str] = None, settings: Optional[dict] = None) -> Case:
+    """Return a copy of `case` with a new preset and/or `section.field=value` overrides.
+
+    A bare feature name (`kgc=off`) is looked up in [features], then [numerics].
+    """
+    case = dataclasses.replace(case)
+    case.numerics = dataclasses.replace(case.numerics)
+    case.fluid = dataclasses.replace(case.fluid)
+    if preset is not None:
+        case.features = features_for(preset, {})
+    else:
+        case.features = dataclasses.replace(case.features)
+    for key, value in (settings or {}).items():
+        section, _, name = key.rpartition(".")
+        if not section:
+            section = next((s for s in ("features", "numerics", "fluid")
+                            if name in {f.name for f in dataclasses.fields(getattr(case, s))}), None)
+            if section is None:
+                raise CaseError(f"--set {key}: unknown setting (use features.X, numerics.X or fluid.X)")
+        if section not in ("features", "numerics", "fluid"):
+            raise CaseError(f"--set {key}: only features, numerics and fluid can be set")
+        target = getattr(case, section)
+        if name not in {f.name for f in dataclasses.fields(target)} or name == "preset":
+            raise CaseError(f"--set {key}: unknown field {section}.{name}")
+        setattr(target, name, value)
+    return case
+
+
+# ---------------------------------------------------------------------------------------
+# Validation
+
+BYTES_PER_PARTICLE = 400  # generous: fields, sorted copies and the wall layers
+
+
+def _check(ok: bool, message: str):
+    if not ok:
+        raise CaseError(message)
+
+
+def _positive(value, where, unit):
+    _check(isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+           and value > 0, f"{where}: must be a positive number of {unit}, got {value!r}")
+
+
+def _fraction_range(value, where, lo, hi):
+    _check(isinstance(value, (int, float)) and not isinstance(value, bool) and lo <= value <= hi,
+           f"{where}: must lie in [{lo}, {hi}], got {value!r}")
+
+
+def estimate_particles(case: Case) -> int:
+    dx = case.numerics.dx
+    fluid = sum(b.height * (block_x_max(b, case.tank) - b.x_min) for b in case.fluid_blocks) / dx**2
+    rows = wall_rows(case.numerics.h_factor)
+    perimeter = 2 * (case.tank.length + case.tank.height) + sum(2 * b.height for b in case.baffles)
+    return int(fluid + 2 * perimeter / dx * rows)
+
+
+def wall_rows(h_factor: float) -> int:
+    """Virtual rows so that a fluid particle half a spacing off the wall has full support."""
+    return max(1, math.ceil(2.0 * h_factor - 1.0 - 1e-9))
+
+
+def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
+    """Raise CaseError naming the first bad field; return the case unchanged otherwise."""
+    L, H = case.tank.length, case.tank.height
+    _positive(L, "tank.length", "m")
+    _positive(H, "tank.height", "m")
+    n = case.numerics
+    _positive(n.dx, "numerics.dx", "m")
+    _positive(n.t_end, "numerics.t_end", "s")
+    _fraction_range(n.h_factor, "numerics.h_factor", 1.0, 2.0)
+    _fraction_range(n.cfl, "numerics.cfl", 0.01, 1.0)
+    _fraction_range(n.force_factor, "numerics.force_factor", 0.01, 1.0)
+    _fraction_range(n.viscous_factor, "numerics.viscous_factor", 0.01, 1.0)
+    _fraction_range(n.density_variation, "numerics.density_variation", 1e-4, 0.1)
+    _check(n.precision in ("f32", "f64"), f"numerics.precision: must be f32 or f64, got {n.precision!r}")
+    _positive(n.probe_interval, "numerics.probe_interval", "s")
+    _fraction_range(n.snapshot_interval, "numerics.snapshot_interval", 0.0, math.inf)
+    if n.sound_speed is not None:
+        _positive(n.sound_speed, "numerics.sound_speed", "m/s")
+    _positive(case.fluid.density, "fluid.density", "kg/m^3")
+    _fraction_range(case.fluid.viscosity, "fluid.viscosity", 0.0, 1.0)
+    _fraction_range(case.fluid.gravity, "fluid.gravity", 0.0, 1000.0)
+
+    _check(len(case.fluid_blocks) > 0, "fluid_block: give at least one fluid block")
+    for i, b in enumerate(case.fluid_blocks):
+        where = f"fluid_block[{i}]"
+        _positive(b.height, f"{where}.height", "m")
+        x_max = block_x_max(b, case.tank)
+        _check(0.0 <= b.x_min < x_max <= L + 1e-12,
+               f"{where}: x_min/x_max must satisfy 0 <= x_min < x_max <= tank.length = {L}, "
+               f"got {b.x_min}, {x_max}")
+        _check(abs(b.wave_amplitude) < b.height,
+               f"{where}.wave_amplitude: must lie in (-height, height) = (-{b.height}, {b.height}), got {b.wave_amplitude}")
+        _check(b.height + abs(b.wave_amplitude) <= H,
+               f"{where}.height: fill must lie within the tank, height + |wave_amplitude| <= tank.height = {H}, "
+               f"got {b.height + abs(b.wave_amplitude)}")
+        _check(isinstance(b.wave_mode, int) and b.wave_mode >= 1,
+               f"{where}.wave_mode: must be an integer >= 1, got {b.wave_mode!r}")
+        across = b.height / n.dx
+        _check(across >= 6, f"numerics.dx: {n.dx} m gives {across:.1f} particles across {where}.height = "
+               f"{b.height} m; need at least 6, so dx <= {b.height / 6:.4g} m")
+    for i, b in enumerate(case.baffles):
+        where = f"baffle[{i}]"
+        _positive(b.height, f"{where}.height", "m")
+        _fraction_range(b.thickness, f"{where}.thickness", 0.0, L / 4)
+        _check(b.thickness / 2 < b.x < L - b.thickness / 2,
+               f"{where}.x: must lie inside the tank, in ({b.thickness / 2}, {L - b.thickness / 2}) m, got {b.x}")
+        _check(b.height <= H, f"{where}.height: must lie in (0, tank.height = {H}] m, got {b.height}")
+    for key, h in (("surge", case.motion.surge), ("pitch", case.motion.pitch)):
+        if h is None:
+            continue
+        _positive(h.period, f"motion.{key}.period", "s")
+        _check(math.isfinite(h.amplitude), f"motion.{key}.amplitude: must be finite")
+        if key == "pitch":
+            _check(abs(h.amplitude) <= math.radians(45),
+                   f"motion.pitch.amplitude_deg: must lie in [-45, 45] degrees, got {math.degrees(h.amplitude):.3g}")
+        else:
+            _check(abs(h.amplitude) <= 10 * L, f"motion.surge.amplitude: must lie in [-{10 * L}, {10 * L}] m")
+    names = set()
+    for i, p in enumerate(case.probes):
+        where = f"probe[{i}]"
+        _check(isinstance(p.name, str) and p.name.isidentifier(),
+               f"{where}.name: must be a word of letters, digits and _, got {p.name!r}")
+        _check(p.name not in names, f"{where}.name: duplicate probe name {p.name!r}")
+        names.add(p.name)
+        _check(p.kind in ("wave_gauge", "pressure"),
+               f"{where}.kind: must be wave_gauge or pressure, got {p.kind!r}")
+        _check(0.0 <= p.x <= L, f"{where}.x: probe outside the tank, must lie in [0, {L}] m, got {p.x}")
+        _check(0.0 <= p.y <= H, f"{where}.y: probe outside the tank, must lie in [0, {H}] m, got {p.y}")
+
+    f = case.features
+    _check(f.preset in PRESETS, f"features.preset: must be one of {', '.join(PRESETS)}, got {f.preset!r}")
+    _check(f.boundary in ("coupled", "repulsive"),
+           f"features.boundary: must be coupled or repulsive, got {f.boundary!r}")
+    _check(f.interpolation in ("shepard", "mls"),
+           f"features.interpolation: must be shepard or mls, got {f.interpolation!r}")
+    for key in ("kgc", "turbulence", "wall_hydrostatic"):
+        _check(isinstance(getattr(f, key), bool), f"features.{key}: must be on or off, got {getattr(f, key)!r}")
+    _check(isinstance(f.density_correction_interval, int) and not isinstance(f.density_correction_interval, bool)
+           and 0 <= f.density_correction_interval <= 100000,
+           f"features.density_correction_interval: must be an integer in [0, 100000] steps, got {f.density_correction_interval!r}")
+    _fraction_range(f.kgc_min_det, "features.kgc_min_det", 0.0, 1.0)
+    _fraction_range(f.smagorinsky, "features.smagorinsky", 0.0, 1.0)
+    _fraction_range(f.isotropic_coefficient, "features.isotropic_coefficient", 0.0, 1.0)
+    _fraction_range(f.density_diffusion, "features.density_diffusion", 0.0, 1.0)
+    _fraction_range(f.artificial_viscosity, "features.artificial_viscosity", 0.0, 1.0)
+
+    # memory: refuse a dx that would not fit
+    if memory_bytes is None:
+        try:
+            memory_bytes = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+        except (ValueError, OSError, AttributeError):
+            memory_bytes = 8 << 30
+    particles = estimate_particles(case)
+    budget = memory_bytes // 2
+    if particles * BYTES_PER_PARTICLE > budget:
+        dx_min = n.dx * math.sqrt(particles * BYTES_PER_PARTICLE / budget)
+        raise CaseError(f"numerics.dx: {n.dx} m needs about {particles:.3g} particles "
+                        f"({particles * BYTES_PER_PARTICLE / 2**30:.1f} GiB), more than half of this "
+                        f"machine's memory; use dx >= {dx_min:.3g} m")
+    return case

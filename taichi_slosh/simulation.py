@@ -1,0 +1,226 @@
+"""Simulation: the scripting API. Builds the solver from a case, advances it, samples the
+probes and hands out numpy arrays.
+
+    import taichi_slosh as ts
+    case = ts.load_case("pitch")
+    case.numerics.dx = 0.003
+    sim = ts.Simulation(case)
+    sim.advance_to(0.5)
+    t, eta = sim.probe("gauge")
+"""
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+import warnings
+from typing import Callable, Optional
+
+import numpy as np
+
+from .settings import Case, validate
+
+_TAICHI = {"config": None}
+
+
+def init_taichi(precision: str = "f64", arch: str = "cpu") -> None:
+    """One Taichi init per process; a later call with other settings re-initialises Taichi,
+    which invalidates every Simulation built before it."""
+    import taichi as ti
+    config = (precision, arch)
+    if _TAICHI["config"] == config:
+        return
+    if _TAICHI["config"] is not None:
+        warnings.warn(f"re-initialising Taichi for {config}; earlier Simulations are invalid")
+        ti.reset()
+    archs = {"cpu": ti.cpu, "cuda": ti.cuda, "vulkan": ti.vulkan, "gpu": ti.gpu}
+    if arch not in archs:
+        raise ValueError(f"arch: must be one of {', '.join(archs)}, got {arch!r}")
+    ti.init(arch=archs[arch], default_fp=ti.f64 if precision == "f64" else ti.f32,
+            offline_cache=True, log_level=ti.WARN)
+    _TAICHI["config"] = config
+
+
+class SimulationUnstable(RuntimeError):
+    """The state turned non-finite or a particle left the fluid's domain."""
+
+
+class Simulation:
+    def __init__(self, case: Case, arch: str = "cpu"):
+        validate(case)
+        self.case = case
+        t0 = time.perf_counter()
+        init_taichi(case.numerics.precision, arch)
+        from .solver.geometry import REPULSIVE, WallLayout, cfl_sound_speed, place_fluid, place_walls
+        from .solver.step import Solver
+        from .probes import ProbeSet
+
+        fluid = place_fluid(case)
+        walls = place_walls(case)
+        if case.features.boundary == "repulsive":  # the plain wall: its surface row only
+            keep = walls.kind == REPULSIVE
+            walls = WallLayout(*(getattr(walls, f.name)[keep] for f in dataclasses.fields(WallLayout)))
+        self.sound_speed = cfl_sound_speed(case)
+        self.solver = Solver(case, fluid, walls, self.sound_speed)
+        self.probes = ProbeSet(case, self.solver) if case.probes else None
+        self.t = 0.0
+        self.steps = 0
+        self.dt = 0.0
+        self.series = {p.name: ([], []) for p in case.probes}
+        self.listeners: list[Callable] = []   # called as f(sim, event) for "probe"/"snapshot"
+        self._next_probe = 0.0
+        self._next_snapshot = 0.0
+        self.compile_time = 0.0
+        self.wall_time = 0.0
+        self.energy_start = None
+        self._evaluate()                       # rates at t = 0 (compiles the kernels)
+        self.setup_time = time.perf_counter() - t0
+        self.compile_time = self.setup_time
+        self.energy_start = self.energy()
+
+    # ------------------------------------------------------------------ stepping
+    def _kinematics(self):
+        from .solver.motion import frame_gravity, kinematics
+        k = kinematics(self.case, self.t)
+        gx, gy = frame_gravity(self.case, k)
+        return gx, gy, k.angular_velocity, k.angular_acceleration
+
+    def _evaluate(self, dt: float = 0.0):
+        """Everything after the drift: see solver.step for the order."""
+        s = self.solver
+        s.sort()
+        args = self._kinematics()
+        s.interpolate_walls(*args)
+        if s.terms.kgc or s.terms.turbulence:
+            s.prepare_gradients()
+        if dt > 0.0:
+            s.update_density(dt, *args)
+            s.interpolate_walls(*args)
+        s.momentum(*args)
+        s.kick(dt)
+        interval = self.case.features.density_correction_interval
+        if dt > 0.0 and interval and self.steps % interval == 0:
+            s.shepard_density()
+        self._status = s.status.to_numpy()
+        self._check()
+        self.dt = self._next_dt()
+
+    def _next_dt(self) -> float:
+        n = self.case.numerics
+        h = self.solver.h
+        vmax, amax, numax = self._status[:3]
+        dt = n.cfl * h / (self.sound_speed + vmax)
+        if amax > 0:
+            dt = min(dt, n.force_factor * math.sqrt(h / amax))
+        nu = self.case.fluid.viscosity + numax
+        if nu > 0:
+            dt = min(dt, n.viscous_factor * h * h / nu)
+        return dt
+
+    def _check(self):
+        code = int(self._status[4])
+        if code:
+            from .solver.step import STATUS_TEXT
+            slot = int(self._status[5])
+            x = self.solver.fluid.x[slot]
+            pid = self.solver.fluid.pid[slot]
+            raise SimulationUnstable(
+                f"{STATUS_TEXT[code]} at t = {self.t:.6g} s, step {self.steps}: particle {pid} "
+                f"at ({x[0]:.4g}, {x[1]:.4g}) m in the tank frame")
+
+    def step(self) -> None:
+        dt = self.dt
+        self.solver.drift(dt)
+        self.t += dt
+        self.steps += 1
+        self._evaluate(dt)
+
+    def advance_to(self, t_end: float, progress: Optional[Callable] = None) -> None:
+        """Advance to t_end, sampling probes and snapshots on their intervals."""
+        t0 = time.perf_counter()
+        try:
+            self._record()
+            while self.t < t_end - 1e-12:
+                self.dt = min(self.dt, t_end - self.t)
+                self.step()
+                self._record()
+                if progress is not None:
+                    progress(self)
+        finally:
+            self.wall_time += time.perf_counter() - t0
+
+    def run(self, progress: Optional[Callable] = None) -> None:
+        self.advance_to(self.case.numerics.t_end, progress)
+
+    def _record(self):
+        n = self.case.numerics
+        if self.probes is not None and self.t >= self._next_probe - 1e-12:
+            values = self.probes.read()
+            for name, value in zip(self.probes.names, values):
+                self.series[name][0].append(self.t)
+                self.series[name][1].append(float(value))
+            self._next_probe += n.probe_interval * max(1, math.floor((self.t - self._next_probe) / n.probe_interval) + 1)
+            for f in self.listeners:
+                f(self, "probe")
+        if n.snapshot_interval > 0 and self.t >= self._next_snapshot - 1e-12:
+            self._next_snapshot += n.snapshot_interval * max(1, math.floor((self.t - self._next_snapshot) / n.snapshot_interval) + 1)
+            for f in self.listeners:
+                f(self, "snapshot")
+
+    # ------------------------------------------------------------------ reading
+    def probe(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """(t, value) of a probe: wave gauges in m above the still level, pressures in Pa."""
+        if name not in self.series:
+            raise KeyError(f"probe {name!r}: this case has {', '.join(self.series) or 'no probes'}")
+        t, v = self.series[name]
+        return np.array(t), np.array(v)
+
+    def _by_id(self, field) -> np.ndarray:
+        order = np.argsort(self.solver.fluid.pid.to_numpy())
+        return field.to_numpy()[order]
+
+    def positions(self) -> np.ndarray:
+        """Fluid particle positions (N, 2) in the tank frame, m, in initial order."""
+        return self._by_id(self.solver.fluid.x)
+
+    def velocities(self) -> np.ndarray:
+        """Fluid velocities relative to the tank (N, 2), m/s."""
+        return self._by_id(self.solver.fluid.v)
+
+    def densities(self) -> np.ndarray:
+        return self._by_id(self.solver.fluid.rho)
+
+    def pressures(self) -> np.ndarray:
+        """Gauge pressures, Pa: c^2 (rho - rho0)."""
+        return self.sound_speed**2 * (self.densities() - self.case.fluid.density)
+
+    def masses(self) -> np.ndarray:
+        return self._by_id(self.solver.fluid.mass)
+
+    def wall_positions(self) -> tuple[np.ndarray, np.ndarray]:
+        """Virtual particle positions (M, 2) and kinds (0 repulsive, 1 ghost)."""
+        return self.solver.walls.x.to_numpy(), self.solver.walls.kind.to_numpy()
+
+    def energy(self) -> float:
+        """Kinetic + potential energy of the fluid in the tank frame's gravity, J per m depth."""
+        x = self.solver.fluid.x.to_numpy()
+        m = self.solver.fluid.mass.to_numpy()
+        return float(self.solver.kinetic_energy() + self.case.fluid.gravity * np.dot(m, x[:, 1]))
+
+    def stats(self) -> dict:
+        s = self.solver
+        particles = s.fluid.n
+        return {
+            "fluid_particles": particles,
+            "virtual_particles": s.walls.n,
+            "steps": self.steps,
+            "time": self.t,
+            "dt_last": self.dt,
+            "sound_speed": self.sound_speed,
+            "setup_time_s": self.setup_time,
+            "wall_time_s": self.wall_time,
+            "particle_steps_per_s": particles * self.steps / self.wall_time if self.wall_time > 0 else 0.0,
+            "kgc_fallback_particles": int(self._status[3]) if s.terms.kgc else 0,
+            "max_speed": float(self._status[0]),
+            "compiled_terms": s.terms.compiled(),
+        }

@@ -1,0 +1,72 @@
+"""Uniform cell grid with a counting sort (cell size = kernel support 2h).
+
+Moving particles are re-binned every step and their data reordered by cell, so that a
+cell's particles lie contiguously: neighbours of a cell are the ranges start[c]..start[c+1]
+of the 3x3 block around it. The prefix sum is a serial loop: cheap on the CPU, and
+ti.algorithms.PrefixSumExecutor does not run there in Taichi 1.7.
+"""
+import numpy as np
+import taichi as ti
+
+
+@ti.data_oriented
+class CellGrid:
+    def __init__(self, lower, upper, cell_size, capacity):
+        self.lower = tuple(float(v) for v in lower)
+        self.cell_size = float(cell_size)
+        self.shape = tuple(int(np.ceil((u - l) / cell_size)) + 1 for l, u in zip(lower, upper))
+        self.cells = self.shape[0] * self.shape[1]
+        self.start = ti.field(ti.i32, shape=self.cells + 1)
+        self.count = ti.field(ti.i32, shape=self.cells)
+        self.cell_of = ti.field(ti.i32, shape=max(capacity, 1))
+        self.order = ti.field(ti.i32, shape=max(capacity, 1))   # sorted slot -> previous index
+
+    @ti.func
+    def cell_coords(self, x):
+        c = ti.cast(ti.floor((x - ti.Vector(self.lower)) / self.cell_size), ti.i32)
+        return ti.max(ti.min(c, ti.Vector([self.shape[0] - 1, self.shape[1] - 1])), 0)
+
+    @ti.func
+    def cell_index(self, c):
+        return c[0] * self.shape[1] + c[1]
+
+    @ti.func
+    def cell_range(self, c):
+        """Begin and end of cell c's particles; an empty range outside the grid."""
+        begin, end = 0, 0
+        if 0 <= c[0] < self.shape[0] and 0 <= c[1] < self.shape[1]:
+            k = self.cell_index(c)
+            begin, end = self.start[k], self.start[k + 1]
+        return begin, end
+
+    @ti.kernel
+    def bin(self, x: ti.template(), n: ti.i32):
+        """Fill `order` so that order[slot] is the particle that goes to `slot`."""
+        for k in range(self.cells):
+            self.count[k] = 0
+        for i in range(n):
+            k = self.cell_index(self.cell_coords(x[i]))
+            self.cell_of[i] = k
+            ti.atomic_add(self.count[k], 1)
+        ti.loop_config(serialize=True)
+        for k in range(self.cells + 1):
+            if k == 0:
+                self.start[0] = 0
+            else:
+                self.start[k] = self.start[k - 1] + self.count[k - 1]
+        for k in range(self.cells):
+            self.count[k] = 0
+        for i in range(n):
+            k = self.cell_of[i]
+            slot = self.start[k] + ti.atomic_add(self.count[k], 1)
+            self.order[slot] = i
+
+    def bin_static(self, points: np.ndarray) -> np.ndarray:
+        """Bin fixed points once (numpy); returns the order to lay them out in."""
+        c = np.floor((points - np.array(self.lower)) / self.cell_size).astype(int)
+        c = np.clip(c, 0, np.array(self.shape) - 1)
+        key = c[:, 0] * self.shape[1] + c[:, 1]
+        order = np.argsort(key, kind="stable")
+        counts = np.bincount(key, minlength=self.cells)
+        self.start.from_numpy(np.concatenate([[0], np.cumsum(counts)]).astype(np.int32))
+        return order

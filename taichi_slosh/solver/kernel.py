@@ -1,0 +1,39 @@
+"""Cubic spline kernel (Monaghan 1985), support 2h, in DIM dimensions."""
+import math
+
+import taichi as ti
+
+DIM = 2  # the paper is 2D; kept a compile-time constant for the 3D roadmap
+SIGMA = {1: 2.0 / 3.0, 2: 10.0 / (7.0 * math.pi), 3: 1.0 / math.pi}[DIM]
+
+
+@ti.func
+def kernel_value(r, h):
+    """W(r, h)."""
+    q = r / h
+    w = 0.0
+    if q < 1.0:
+        w = 1.0 - 1.5 * q * q + 0.75 * q * q * q
+    elif q < 2.0:
+        w = 0.25 * (2.0 - q) ** 3
+    return SIGMA / h**DIM * w
+
+
+@ti.func
+def kernel_derivative(r, h):
+    """dW/dr; grad_i W_ij = x_ij / r_ij * dW/dr."""
+    q = r / h
+    dw = 0.0
+    if q < 1.0:
+        dw = -3.0 * q + 2.25 * q * q
+    elif q < 2.0:
+        dw = -0.75 * (2.0 - q) ** 2
+    return SIGMA / h ** (DIM + 1) * dw
+
+
+def kernel_value_np(r, h):
+    """numpy twin of kernel_value, for tests and set-up."""
+    import numpy as np
+    q = np.asarray(r, dtype=float) / h
+    w = np.where(q < 1, 1 - 1.5 * q**2 + 0.75 * q**3, np.where(q < 2, 0.25 * (2 - q) ** 3, 0.0))
+    return SIGMA / h**DIM * w

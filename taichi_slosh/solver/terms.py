@@ -1,0 +1,95 @@
+"""Physics terms of the improved SPH, one ti.func each, named after what they compute.
+
+Pair terms take particle i's and neighbour j's values and return i's share; `grad_w` is
+grad_i W_ij, `grad_c` the gradient actually used for the term (L_i grad_i W_ij with KGC).
+Equation numbers are those of Shao et al. (2012).
+"""
+import taichi as ti
+
+
+@ti.func
+def gauge_pressure(rho, rho0, c2):
+    """Eq. (7) read in gauge form p = c^2 (rho - rho0): zero on the free surface."""
+    return c2 * (rho - rho0)
+
+
+@ti.func
+def continuity_rate(m_j, v_ij, grad_c):
+    """Eq. (5): m_j v_ij . grad_i W_ij."""
+    return m_j * v_ij.dot(grad_c)
+
+
+@ti.func
+def pressure_acceleration(m_j, p_i, rho_i, p_j, rho_j, grad_c):
+    """Eq. (6), first term."""
+    return -m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j)) * grad_c
+
+
+@ti.func
+def laminar_viscosity(m_j, mu_i, mu_j, rho_i, rho_j, x_ij, r2, v_ij, grad_w, h):
+    """Eq. (6), second term (Morris et al. 1997)."""
+    rho_sum = rho_i + rho_j
+    return 4.0 * m_j * (mu_i + mu_j) * x_ij.dot(grad_w) / (rho_sum * rho_sum * (r2 + 0.01 * h * h)) * v_ij
+
+
+@ti.func
+def turbulent_stress_acceleration(m_j, R_i, rho_i, R_j, rho_j, grad_c):
+    """Eq. (24): (1/rho) div(rho R) with kinematic Reynolds stresses R."""
+    return m_j * (R_i / rho_i + R_j / rho_j) @ grad_c
+
+
+@ti.func
+def artificial_viscosity(m_j, alpha, c, h, rho_i, rho_j, x_ij, r2, v_ij, grad_w):
+    """Monaghan's artificial viscosity, acting on approaching pairs only."""
+    acc = ti.Vector.zero(float, 2)
+    vx = v_ij.dot(x_ij)
+    if vx < 0.0:
+        mu = h * vx / (r2 + 0.01 * h * h)
+        acc = m_j * alpha * c * mu / (0.5 * (rho_i + rho_j)) * grad_w
+    return acc
+
+
+@ti.func
+def density_diffusion(delta, h, c, V_j, rho_i, rho_j, hydrostatic_jump, x_ij, r2, grad_w):
+    """delta-SPH (Molteni & Colagrossi 2009) on the dynamic density: the hydrostatic
+    difference rho0 g.(x_j - x_i)/c^2 is taken out so a still tank stays still
+    (Fourtakas et al. 2019)."""
+    psi = (rho_j - rho_i) - hydrostatic_jump
+    return 2.0 * delta * h * c * psi * (-x_ij.dot(grad_w)) / (r2 + 0.01 * h * h) * V_j
+
+
+@ti.func
+def repulsive_force(x_ij, r, h, dd, c2):
+    """Eq. (25)-(28): soft repulsion from a repulsive particle, an acceleration."""
+    force = ti.Vector.zero(float, 2)
+    if 0.0 < r < dd:
+        chi = 1.0 - r / dd                    # (27)
+        eta = r / (0.75 * h)                  # (26)
+        f = 0.0                               # (28)
+        if eta <= 2.0 / 3.0:
+            f = 2.0 / 3.0
+        elif eta <= 1.0:
+            f = 2.0 * eta - 1.5 * eta * eta
+        elif eta < 2.0:
+            f = 0.5 * (2.0 - eta) ** 2
+        force = 0.01 * c2 * chi * f * x_ij / (r * r)  # (25)
+    return force
+
+
+@ti.func
+def strain_rate(grad_v):
+    """Eq. (23): S = (grad v + grad v^T) / 2, grad_v[a, b] = dv_a/dx_b."""
+    return 0.5 * (grad_v + grad_v.transpose())
+
+
+@ti.func
+def eddy_viscosity(S, cs, h):
+    """Eq. (22): nu_t = (C_s h)^2 sqrt(2 S:S)."""
+    return (cs * h) ** 2 * ti.sqrt(2.0 * (S * S).sum())
+
+
+@ti.func
+def reynolds_stress(S, nu_t, ci, h):
+    """Eq. (21) with the isotropic part modelled as k = C_I h^2 |S|^2 (SPS closure)."""
+    k = ci * h * h * 2.0 * (S * S).sum()
+    return 2.0 * nu_t * S - (2.0 / 3.0) * k * ti.Matrix.identity(float, 2)
