@@ -2,7 +2,7 @@
 
 - wave gauge: free-surface elevation above the still level at x (tank frame). The surface
   is the highest point on the vertical line x where the fluid's Shepard colour
-  sum_j V_j W(x - x_j) is at least 1/2; the line is sampled every dx/4.
+  sum_j V_j W(x - x_j) is 1/2; the line is sampled every dx/4 and the crossing interpolated.
 - pressure probe: the Shepard-normalised pressure at the point over fluid and virtual
   particles, so a probe on a wall reads the wall face itself. A point the fluid does not
   reach (fluid colour below 0.1) reads 0 Pa.
@@ -31,6 +31,7 @@ class ProbeSet:
         self.kind = ti.field(ti.i32, self.n)
         self.point = ti.Vector.field(2, float, self.n)
         self.value = ti.field(float, self.n)
+        self.colour = ti.field(float, (self.n, self.samples))
         self.kind.from_numpy(np.array([WAVE_GAUGE if k == "wave_gauge" else PRESSURE for k in self.kinds], np.int32))
         self.point.from_numpy(np.array([[p.x, p.y] for p in case.probes], float))
 
@@ -53,17 +54,13 @@ class ProbeSet:
     def sample(self):
         s = self.solver
         for k in range(self.n):
-            self.value[k] = -1.0e30 if self.kind[k] == WAVE_GAUGE else 0.0
+            self.value[k] = 0.0
         for k, m in ti.ndrange(self.n, self.samples):
             if self.kind[k] == WAVE_GAUGE:
-                y = m * self.step
-                colour, _ = self.fluid_sums(ti.Vector([self.point[k][0], y]))
-                if colour >= 0.5:
-                    ti.atomic_max(self.value[k], y)
+                colour, _ = self.fluid_sums(ti.Vector([self.point[k][0], m * self.step]))
+                self.colour[k, m] = colour
         for k in range(self.n):
-            if self.kind[k] == WAVE_GAUGE:
-                self.value[k] = ti.max(self.value[k], 0.0) - self.still_level
-            else:
+            if self.kind[k] == PRESSURE:
                 x = self.point[k]
                 colour, weight, pressure = 0.0, 0.0, 0.0
                 colour, pressure = self.fluid_sums(x)
@@ -83,4 +80,21 @@ class ProbeSet:
 
     def read(self) -> np.ndarray:
         self.sample()
-        return self.value.to_numpy()
+        values = self.value.to_numpy()
+        colour = self.colour.to_numpy()
+        for k, kind in enumerate(self.kinds):
+            if kind == "wave_gauge":
+                values[k] = surface_height(colour[k], self.step) - self.still_level
+        return values
+
+
+def surface_height(colour: np.ndarray, step: float) -> float:
+    """Highest height where a column of colour samples (every `step` from 0) crosses 1/2."""
+    wet = np.nonzero(colour >= 0.5)[0]
+    if len(wet) == 0:
+        return 0.0
+    m = wet[-1]
+    if m + 1 >= len(colour):
+        return m * step
+    c0, c1 = colour[m], colour[m + 1]
+    return (m + (c0 - 0.5) / (c0 - c1)) * step

@@ -103,7 +103,7 @@ class Features:
     wall_hydrostatic: bool = True      # body-force term in the ghost pressure (Adami 2012)
     density_correction_interval: int = 30  # steps between Shepard re-normalisations; 0: off
     kgc: bool = True                   # kernel gradient correction, Eq. (16)-(17)
-    kgc_min_det: float = 0.2           # below this det(L^-1), fall back to the plain gradient
+    kgc_min_det: float = 0.8           # below this det(L^-1) (a cut support), the plain gradient
     turbulence: bool = True            # RANS eddy viscosity, Eq. (20)-(24)
     smagorinsky: float = 0.12          # C_s of Eq. (22)
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2

@@ -522,6 +522,36 @@ class Solver:
 
     # ---------------------------------------------------------------- diagnostics
     @ti.kernel
+    def gradient_of_linear(self, a: float, bx: float, by: float, out: ti.template()):
+        """sum_j V_j (f_j - f_i) L_i grad W for f = a + b.x over fluid and virtual neighbours:
+        the KGC consistency check (exact for any linear f where L_i is applied)."""
+        for i in range(self.fluid.n):
+            xi = self.fluid.x[i]
+            b = ti.Vector([bx, by])
+            fi = a + b.dot(xi)
+            g = ti.Vector.zero(float, DIM)
+            ci = self.fluid_grid.cell_coords(xi)
+            for off in range(9):
+                begin, end = self.fluid_grid.cell_range(ci + ti.Vector([off // 3 - 1, off % 3 - 1]))
+                for j in range(begin, end):
+                    x_ij = xi - self.fluid.x[j]
+                    r = x_ij.norm()
+                    if 0.0 < r < self.support:
+                        V = self.fluid.mass[j] / self.fluid.rho[j]
+                        g += V * (a + b.dot(self.fluid.x[j]) - fi) * x_ij / r * kernel_derivative(r, self.h)
+            wi = self.wall_grid.cell_coords(xi)
+            for off in range(9):
+                begin, end = self.wall_grid.cell_range(wi + ti.Vector([off // 3 - 1, off % 3 - 1]))
+                for k in range(begin, end):
+                    x_ik = xi - self.walls.x[k]
+                    r = x_ik.norm()
+                    if 0.0 < r < self.support and self.walls.faces(k, xi):
+                        V = self.walls.mass[k] / self.walls.rho[k]
+                        g += V * (a + b.dot(self.walls.x[k]) - fi) * x_ik / r * kernel_derivative(r, self.h)
+            out[i] = self.correction(i) @ g
+
+
+    @ti.kernel
     def kinetic_energy(self) -> float:
         e = 0.0
         for i in range(self.fluid.n):

@@ -1,0 +1,213 @@
+"""python -m taichi_slosh CASE [options] | list | plot DIR
+
+Exit codes: 0 done, 2 bad input (before any compilation), 3 unstable run (what was written
+stays readable), 130 interrupted (likewise).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+from .settings import CaseError, apply_overrides, parse_value, validate
+
+EXIT_BAD_INPUT, EXIT_UNSTABLE, EXIT_INTERRUPTED = 2, 3, 130
+
+
+def _positive_float(name):
+    def conv(text):
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name}: expected a number, got {text!r}")
+        if not (v > 0 and math.isfinite(v)):
+            raise argparse.ArgumentTypeError(f"{name}: must be > 0, got {text}")
+        return v
+    return conv
+
+
+def _size(text):
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+        assert 16 <= w <= 8192 and 16 <= h <= 8192
+    except (ValueError, AssertionError):
+        raise argparse.ArgumentTypeError(f"--frame-size: expected WxH with 16..8192 pixels each, got {text!r}")
+    return w, h
+
+
+def run_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m taichi_slosh",
+                                description="Run a sloshing case: a registered name (see 'list') or a case file.")
+    p.add_argument("case", help="registered case name or path to a .toml case file")
+    p.add_argument("--dx", type=_positive_float("--dx"), help="particle spacing, m")
+    p.add_argument("--t-end", type=_positive_float("--t-end"), help="end time, s")
+    p.add_argument("--out", help="output folder (default: out/CASE)")
+    p.add_argument("--precision", choices=("f32", "f64"), help="floating point precision (default f64)")
+    p.add_argument("--preset", choices=("traditional", "improved", "delta"), help="solver preset")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a setting, e.g. kgc=off, numerics.cfl=0.2 (repeatable)")
+    p.add_argument("--arch", default="cpu", choices=("cpu", "cuda", "vulkan", "gpu"), help="Taichi backend")
+    p.add_argument("--frames", action="store_true", help="write PNG frames to OUT/frames")
+    p.add_argument("--frame-rate", type=_positive_float("--frame-rate"), default=25.0,
+                   help="frames per simulated second (default 25)")
+    p.add_argument("--frame-field", choices=("pressure", "speed", "fluid"), default="pressure")
+    p.add_argument("--frame-size", type=_size, default=(960, 540), help="WxH pixels (default 960x540)")
+    p.add_argument("--frame-backend", choices=("auto", "ggui", "fallback"), default="auto")
+    p.add_argument("--video", action="store_true", help="encode the frames into OUT/CASE.mp4 (implies --frames)")
+    p.add_argument("--show", action="store_true", help="open a live window (needs a display)")
+    p.add_argument("--quiet", action="store_true", help="no progress lines")
+    return p
+
+
+def build_case(args):
+    from .registry import load_case
+    case = load_case(args.case)
+    settings = {}
+    for item in args.set:
+        if "=" not in item:
+            raise CaseError(f"--set {item}: expected KEY=VALUE")
+        key, value = item.split("=", 1)
+        settings[key.strip()] = parse_value(value)
+    if args.dx is not None:
+        settings["numerics.dx"] = args.dx
+    if args.t_end is not None:
+        settings["numerics.t_end"] = args.t_end
+    if args.precision is not None:
+        settings["numerics.precision"] = args.precision
+    case = apply_overrides(case, preset=args.preset, settings=settings)
+    return validate(case)
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv and argv[0] == "list":
+        from .registry import list_cases
+        for name, description in list_cases():
+            print(f"{name:22s} {description}")
+        return 0
+    if argv and argv[0] == "plot":
+        return plot_main(argv[1:])
+    args = run_parser().parse_args(argv)
+    try:
+        case = build_case(args)
+    except CaseError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return run_case(case, args)
+
+
+def plot_main(argv) -> int:
+    p = argparse.ArgumentParser(prog="python -m taichi_slosh plot",
+                                description="Write the paper-style figures of a finished (or interrupted) run.")
+    p.add_argument("dir", help="a run's output folder (holding results.h5) or the results file")
+    p.add_argument("--times", type=float, nargs="*", help="snapshot times for the field figures, s")
+    args = p.parse_args(argv)
+    path = args.dir if args.dir.endswith(".h5") else os.path.join(args.dir, "results.h5")
+    if not os.path.isfile(path):
+        print(f"error: plot: no results file at {path}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    from .output.figures import plot_results
+    for f in plot_results(path, os.path.dirname(path) or ".", times=args.times):
+        print(f)
+    return 0
+
+
+def run_case(case, args) -> int:
+    out = args.out or os.path.join("out", case.name)
+    os.makedirs(out, exist_ok=True)
+    if args.show and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        print("error: --show: no display (DISPLAY / WAYLAND_DISPLAY unset); use --frames for offscreen images",
+              file=sys.stderr)
+        return EXIT_BAD_INPUT
+    from .output.results import ResultsWriter
+    from .simulation import Simulation, SimulationUnstable
+
+    quiet = args.quiet
+    say = (lambda *a: None) if quiet else (lambda *a: print(*a, flush=True))
+    say(f"case {case.name}: {case.description}")
+    sim = Simulation(case, arch=args.arch)
+    st = sim.stats()
+    say(f"  {st['fluid_particles']} fluid + {st['virtual_particles']} virtual particles, dx = {case.numerics.dx:g} m, "
+        f"c = {sim.sound_speed:.3g} m/s, preset {case.features.preset}, terms: {', '.join(st['compiled_terms'])}")
+    say(f"  set-up and compilation {sim.setup_time:.2f} s")
+    results_path = os.path.join(out, "results.h5")
+    writer = ResultsWriter(results_path, sim, solver_settings={"arch": args.arch})
+    sim.listeners.append(writer)
+
+    recorder = None
+    if args.frames or args.video:
+        from .output.frames import FrameRecorder
+        recorder = FrameRecorder(case, out, rate=args.frame_rate, field=args.frame_field,
+                                 size=args.frame_size, backend=args.frame_backend)
+        say(f"  frames: {recorder.backend_name} renderer, {args.frame_rate:g} per simulated second")
+
+    if args.show:
+        from .output.interactive import show
+        try:
+            show(sim, field=args.frame_field)
+        except RuntimeError as err:
+            print(f"error: --show: {err}", file=sys.stderr)
+            writer.close("interrupted", sim.stats())
+            return EXIT_BAD_INPUT
+        writer(sim, "probe")
+        writer.close("finished", sim.stats())
+        return 0
+
+    last = [time.perf_counter()]
+
+    def progress(s):
+        if recorder is not None:
+            recorder.maybe_record(s)
+        now = time.perf_counter()
+        if now - last[0] >= 2.0:
+            last[0] = now
+            rate = s.solver.fluid.n * s.steps / max(s.wall_time + now - started, 1e-9)
+            say(f"  t = {s.t:8.4f} / {case.numerics.t_end:g} s  dt = {s.dt:.2e}  step {s.steps}  "
+                f"{rate:.3g} particle-steps/s")
+
+    status, code = "finished", 0
+    started = time.perf_counter()
+    try:
+        if recorder is not None:
+            recorder.maybe_record(sim)
+        sim.advance_to(case.numerics.t_end, progress)
+    except SimulationUnstable as err:
+        print(f"error: unstable: {err}", file=sys.stderr)
+        status, code = f"unstable: {err}", EXIT_UNSTABLE
+    except KeyboardInterrupt:
+        print("interrupted: results so far are kept", file=sys.stderr)
+        status, code = "interrupted", EXIT_INTERRUPTED
+    finally:
+        writer(sim, "probe")
+        stats = sim.stats()
+        if recorder is not None:
+            stats["frames"] = recorder.frame_count
+            stats["frame_backend"] = recorder.backend_name
+        writer.close(status, stats)
+    if case.probes:
+        from .output.probe_plot import plot_probes
+        plot_probes(case, sim.series, os.path.join(out, "probes.png"))
+    if recorder is not None and args.video:
+        from .output.frames import encode_video
+        try:
+            n = encode_video(os.path.join(out, "frames"), os.path.join(out, f"{case.name}.mp4"), args.frame_rate)
+            say(f"  video: {os.path.join(out, case.name + '.mp4')} ({n} frames)")
+        except RuntimeError as err:
+            print(f"warning: --video: {err}; the frames are kept in {os.path.join(out, 'frames')}", file=sys.stderr)
+    say(summary(sim, stats, out))
+    return code
+
+
+def summary(sim, stats, out) -> str:
+    lines = [f"done: t = {sim.t:.4g} s in {stats['steps']} steps, {stats['wall_time_s']:.1f} s "
+             f"({stats['particle_steps_per_s']:.3g} particle-steps/s), set-up {stats['setup_time_s']:.1f} s"]
+    for name, (t, v) in sim.series.items():
+        if v:
+            import numpy as np
+            v = np.asarray(v)
+            lines.append(f"  probe {name}: min {v.min():.4g}, max {v.max():.4g}, last {v[-1]:.4g}")
+    lines.append(f"  wrote {os.path.join(out, 'results.h5')}" + (f", {os.path.join(out, 'probes.png')}" if sim.series else ""))
+    return "\n".join(lines)

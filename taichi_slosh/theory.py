@@ -1,0 +1,88 @@
+"""Linear sloshing theory for a rectangular tank (VALIDATION.md section 2): the reference
+curves of tests, benchmarks and figures.
+
+Positions `x` are in the tank frame, from the left wall; the formulas use x_c = x - L/2.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .settings import Case, block_x_max
+
+MODES = 99  # odd modes 1, 3, ..., MODES
+
+
+def natural_frequency(length: float, depth: float, n: int = 1, g: float = 9.81) -> float:
+    """omega_n = sqrt(g k_n tanh(k_n h)), k_n = n pi / L."""
+    k = n * math.pi / length
+    return math.sqrt(g * k * math.tanh(k * depth))
+
+
+def _modes(length, depth, g):
+    n = np.arange(1, MODES + 1, 2)
+    k = n * np.pi / length
+    omega = np.sqrt(g * k * np.tanh(k * depth))
+    c = 4 * length * (-1.0) ** ((n - 1) // 2) / (n**2 * np.pi**2)  # x_c = sum c_n sin(k_n x_c)
+    return k, omega, c
+
+
+def surge_elevation(length, depth, amplitude, period, phase, x, t, g=9.81):
+    """Transient linear elevation for S = A sin(Omega t + phase), fluid at rest at t = 0.
+
+    Solves a_n'' + w_n^2 a_n = -c_n S''' with a_n(0) = 0, a_n'(0) = -c_n S''(0) in closed
+    form; eta = -(S'' x_c + sum a_n' sin(k_n x_c)) / g.
+    """
+    t = np.asarray(t, float)[..., None]
+    xc = np.asarray(x, float) - length / 2
+    k, w, c = _modes(length, depth, g)
+    W = 2 * math.pi / period
+    A = amplitude
+    den = w**2 - W**2
+    B = -c * A * W**3 * math.cos(phase) / den
+    C = c * A * W**2 * w * math.sin(phase) / den
+    da = -c * A * W**4 * np.sin(W * t + phase) / den - B * w * np.sin(w * t) + C * w * np.cos(w * t)
+    s_dd = -A * W**2 * np.sin(W * t[..., 0] + phase)
+    return -(s_dd * xc + (da * np.sin(k * xc)).sum(axis=-1)) / g
+
+
+def pitch_elevation(length, depth, amplitude, period, phase, centre_height, x, t, g=9.81):
+    """Steady linear elevation for theta = theta0 sin(omega t + phase) about the mid-length
+    point at height `centre_height` above the still surface."""
+    t = np.asarray(t, float)
+    xc = np.asarray(x, float) - length / 2
+    k, w, c = _modes(length, depth, g)
+    W = 2 * math.pi / period
+    Q = centre_height - 2 / (k * np.sinh(k * depth))
+    gain = (g * w**2 - 2 * g * W**2 - W**2 * w**2 * Q) / (g * (w**2 - W**2))
+    return -amplitude * np.sin(W * t + phase) * float((c * np.sin(k * xc) * gain).sum())
+
+
+def wave_elevation(case: Case, x: float, t) -> np.ndarray | None:
+    """Linear-theory elevation at x over times t for the cases it applies to, else None:
+    a single full-length still fill without baffles, either at rest (a standing wave of its
+    initial mode, or zero), under surge (transient), or pitched about mid-length (steady)."""
+    if len(case.fluid_blocks) != 1 or case.baffles:
+        return None
+    b = case.fluid_blocks[0]
+    L, h, g = case.tank.length, b.height, case.fluid.gravity
+    if b.x_min != 0.0 or abs(block_x_max(b, case.tank) - L) > 1e-12:
+        return None
+    t = np.asarray(t, float)
+    m = case.motion
+    if not m.moving:
+        if b.wave_amplitude == 0.0:
+            return np.zeros_like(t)
+        n = b.wave_mode
+        w = natural_frequency(L, h, n, g)
+        return b.wave_amplitude * math.cos(n * math.pi * x / L) * np.cos(w * t)
+    if b.wave_amplitude != 0.0:
+        return None
+    if m.surge is not None and m.pitch is None:
+        s = m.surge
+        return surge_elevation(L, h, s.amplitude, s.period, s.phase, x, t, g)
+    if m.pitch is not None and m.surge is None and abs(m.centre[0] - L / 2) < 1e-9:
+        p = m.pitch
+        return pitch_elevation(L, h, p.amplitude, p.period, p.phase, m.centre[1] - h, x, t, g)
+    return None
