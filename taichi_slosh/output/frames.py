@@ -104,12 +104,10 @@ class _Scene:
         self.polygons = polygons      # list of (4, 2) float pixels, filled
 
 
-def _disc_offsets(radius: float) -> np.ndarray:
-    r = max(radius, 0.5)
-    k = int(math.ceil(r))
+def _square_offsets(radius: float) -> np.ndarray:
+    k = int(math.ceil(max(radius, 0.5))) + 1
     dy, dx = np.mgrid[-k:k + 1, -k:k + 1]
-    keep = dx * dx + dy * dy <= r * r + 1e-9
-    return np.column_stack([dx[keep], dy[keep]])
+    return np.column_stack([dx.ravel(), dy.ravel()])
 
 
 class _RasterRenderer:
@@ -126,16 +124,20 @@ class _RasterRenderer:
         img = np.empty((H, W, 3), np.uint8)
         img[...] = BACKGROUND
         if len(scene.points):
-            key = round(scene.radius, 3)
+            # every pixel whose centre lies within the radius of a particle's centre
+            r = max(scene.radius, 0.5)
+            key = round(r, 3)
             off = self._offsets.get(key)
             if off is None:
-                off = self._offsets[key] = _disc_offsets(scene.radius)
-            centre = np.floor(scene.points).astype(np.int64)
-            cols = (centre[:, None, 0] + off[None, :, 0]).ravel()
-            rows = (centre[:, None, 1] + off[None, :, 1]).ravel()
-            colours = np.repeat(scene.colours, len(off), axis=0)
-            inside = (cols >= 0) & (cols < W) & (rows >= 0) & (rows < H)
-            img[rows[inside], cols[inside]] = colours[inside]
+                off = self._offsets[key] = _square_offsets(r)
+            base = np.floor(scene.points).astype(np.int64)
+            cols = base[:, None, 0] + off[None, :, 0]
+            rows = base[:, None, 1] + off[None, :, 1]
+            d2 = ((cols + 0.5 - scene.points[:, None, 0]) ** 2
+                  + (rows + 0.5 - scene.points[:, None, 1]) ** 2)
+            hit = (d2 <= r * r) & (cols >= 0) & (cols < W) & (rows >= 0) & (rows < H)
+            which = np.nonzero(hit)[0]
+            img[rows[hit], cols[hit]] = scene.colours[which]
         pil = Image.fromarray(img)
         d = ImageDraw.Draw(pil)
         for poly in scene.polygons:
@@ -189,11 +191,11 @@ def _destroy_window(window, tmpdir):
 
 
 class _GGUIRenderer:
-    """GGUI offscreen. The window lives in a private temporary CWD, so that ImGui's
-    imgui.ini never lands in the user's directory."""
+    """GGUI, offscreen by default. The window lives in a private temporary CWD, so that
+    ImGui's imgui.ini never lands in the user's directory."""
     name = "ggui"
 
-    def __init__(self, size, precision="f64"):
+    def __init__(self, size, precision="f64", show_window=False, title="taichi_slosh"):
         from .. import simulation
         if simulation._TAICHI["config"] is None:
             simulation.init_taichi(precision, "cpu")
@@ -203,7 +205,7 @@ class _GGUIRenderer:
         self._tmp = tempfile.mkdtemp(prefix="taichi_slosh_ggui_")
         try:
             with _cwd(self._tmp):
-                self.window = ti.ui.Window("taichi_slosh", tuple(size), show_window=False)
+                self.window = ti.ui.Window(title, tuple(size), show_window=show_window)
         except BaseException:
             shutil.rmtree(self._tmp, ignore_errors=True)
             raise
@@ -212,8 +214,12 @@ class _GGUIRenderer:
         self._fields = {}
         self._warm = False
 
+    def cwd(self):
+        """Run GGUI calls in the private CWD (ImGui may write imgui.ini there)."""
+        return _cwd(self._tmp)
+
     def _field(self, key, n, dim):
-        """A Taichi f32 vector field of at least n entries, kept between frames."""
+        """A Taichi f32 vector field of n entries, kept between frames."""
         ti = self.ti
         f = self._fields.get(key)
         if f is None or f.shape[0] != n:
@@ -225,38 +231,40 @@ class _GGUIRenderer:
         px = np.asarray(px, float).reshape(-1, 2)
         return np.column_stack([px[:, 0] / self.width, 1.0 - px[:, 1] / self.height]).astype(np.float32)
 
-    def draw(self, scene: _Scene) -> np.ndarray:
+    def paint(self, scene: _Scene) -> None:
+        """Issue the canvas commands for a scene (shown by window.show() or read back)."""
         H = self.height
         quiet = _quiet_taichi() if not self._warm else contextlib.nullcontext()
-        with quiet, _cwd(self._tmp):
+        with quiet, self.cwd():
             c = self.canvas
             c.set_background_color(tuple(v / 255.0 for v in BACKGROUND))
             n = len(scene.points)
             if n:
-                pos = self._field(("points", n), n, 2)
-                col = self._field(("colours", n), n, 3)
+                pos = self._field("points", n, 2)
+                col = self._field("colours", n, 3)
                 pos.from_numpy(self._normalised(scene.points))
                 col.from_numpy(scene.colours.astype(np.float32) / 255.0)
                 # GGUI circle radii are in units of the window height
                 c.circles(pos, radius=max(scene.radius, 0.5) / H, per_vertex_color=col)
             if scene.polygons:
                 tris = np.concatenate([np.asarray(p)[[0, 1, 2, 0, 2, 3]] for p in scene.polygons])
-                tv = self._field(("tri", len(tris)), len(tris), 2)
+                tv = self._field("triangles", len(tris), 2)
                 tv.from_numpy(self._normalised(tris))
                 c.triangles(tv, color=tuple(v / 255.0 for v in BAFFLE_COLOUR))
             if len(scene.segments):
-                seg = np.asarray(scene.segments).reshape(-1, 2)
-                lv = self._field(("seg", len(seg)), len(seg), 2)
-                lv.from_numpy(self._normalised(seg))
-                c.lines(lv, width=max(scene.line_width, 1.0) / H,
-                        color=tuple(v / 255.0 for v in WALL_COLOUR))
+                seg = self._normalised(np.asarray(scene.segments).reshape(-1, 2))
+                lv = self._field("segments", len(seg), 2)
+                lv.from_numpy(seg)
+                width = max(scene.line_width, 1.0)
+                c.lines(lv, width=width / H, color=tuple(v / 255.0 for v in WALL_COLOUR))
                 # round joints, as in the fallback
-                jv = self._field(("joints", len(seg)), len(seg), 2)
-                jv.from_numpy(self._normalised(seg))
-                c.circles(jv, radius=max(scene.line_width, 1.0) / 2 / H,
-                          color=tuple(v / 255.0 for v in WALL_COLOUR))
-            buf = self.window.get_image_buffer_as_numpy()   # (W, H, 4) float, y up
+                c.circles(lv, radius=width / 2 / H, color=tuple(v / 255.0 for v in WALL_COLOUR))
         self._warm = True
+
+    def draw(self, scene: _Scene) -> np.ndarray:
+        self.paint(scene)
+        with self.cwd():
+            buf = self.window.get_image_buffer_as_numpy()   # (W, H, 4) float, y up
         img = np.flipud(np.transpose(buf[:, :, :3], (1, 0, 2)))
         return np.ascontiguousarray(np.clip(img * 255.0 + 0.5, 0, 255).astype(np.uint8))
 
@@ -432,7 +440,8 @@ class FrameRecorder:
             lo, hi = rng = self._range(values)
             u = (np.nan_to_num(values, nan=lo) - lo) / (hi - lo if hi > lo else 1.0)
             colours = self._lut()[np.clip((u * 255).astype(np.int64), 0, 255)]
-        radius = max(0.8, 0.55 * case.numerics.dx * lay.scale)
+        # discs overlapping their neighbours' diagonals, so a still fluid is drawn solid
+        radius = max(1.0, 0.7 * case.numerics.dx * lay.scale)
         L, Ht = case.tank.length, case.tank.height
         corners = np.array([[0, 0], [L, 0], [L, Ht], [0, Ht]], float)
         edges = [(corners[i], corners[(i + 1) % 4]) for i in range(4)]
