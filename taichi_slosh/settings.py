@@ -103,7 +103,8 @@ class Features:
     wall_hydrostatic: bool = True      # body-force term in the ghost pressure (Adami 2012)
     density_correction_interval: int = 30  # steps between Shepard re-normalisations; 0: off
     kgc: bool = True                   # kernel gradient correction, Eq. (16)-(17)
-    kgc_min_det: float = 0.8           # below this det(L^-1) (a cut support), the plain gradient
+    kgc_min_det: float = 0.2           # below this det(L^-1) (a splash), the plain gradient
+    kgc_min_support: float = 0.95      # pressure term: L_i only where sum_j V_j W_ij >= this
     turbulence: bool = True            # RANS eddy viscosity, Eq. (20)-(24)
     smagorinsky: float = 0.12          # C_s of Eq. (22)
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2
@@ -420,6 +421,7 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
            and 0 <= f.density_correction_interval <= 100000,
            f"features.density_correction_interval: must be an integer in [0, 100000] steps, got {f.density_correction_interval!r}")
     _fraction_range(f.kgc_min_det, "features.kgc_min_det", 0.0, 1.0)
+    _fraction_range(f.kgc_min_support, "features.kgc_min_support", 0.0, 2.0)
     _fraction_range(f.smagorinsky, "features.smagorinsky", 0.0, 1.0)
     _fraction_range(f.isotropic_coefficient, "features.isotropic_coefficient", 0.0, 1.0)
     _fraction_range(f.density_diffusion, "features.density_diffusion", 0.0, 1.0)

@@ -1,4 +1,4 @@
-"""Figures like the paper's, from a results file (HDF5), with matplotlib's Agg backend.
+"""Figures like the paper's, from a results file (HDF5), drawn with matplotlib (Agg).
 
     paths = plot_results("out/pitch.h5")                 # -> out/figures/*.png
 
@@ -9,7 +9,8 @@ Written, each only where the file has the data:
     pressure_field.png  particles coloured by pressure at chosen times (Fig. 10)
     particles.png       particle snapshots (Figs. 3 and 9)
 
-Snapshots are drawn in the tank frame, as stored. Nothing here imports Taichi.
+Snapshots are drawn in the tank frame, as stored. Nothing here imports Taichi or pyplot
+(each figure has its own Agg canvas, so no global backend is switched).
 """
 from __future__ import annotations
 
@@ -144,18 +145,26 @@ def _pick(snapshots, times: Optional[Sequence[float]], default_count: int):
 # --------------------------------------------------------------------------------------
 # drawing
 
+def _figure(figsize):
+    """A Figure on its own Agg canvas: no pyplot, no global backend switch."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    fig = Figure(figsize=figsize, layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
+
+
 def _grid(n):
     cols = 1 if n == 1 else 2 if n <= 4 else 3
     return math.ceil(n / cols), cols
 
 
-def _panels(plt, n, case, aspect_hint):
+def _panels(n, case, aspect_hint):
     rows, cols = _grid(n)
-    ratio = aspect_hint
     w = 5.0 * cols
-    h = max(1.6, min(4.5, 5.0 / ratio)) * rows + 0.6
-    fig, axes = plt.subplots(rows, cols, figsize=(w, h), squeeze=False, sharex=True, sharey=True,
-                             constrained_layout=True)
+    h = max(1.6, min(4.5, 5.0 / aspect_hint)) * rows + 0.6
+    fig = _figure((w, h))
+    axes = fig.subplots(rows, cols, squeeze=False, sharex=True, sharey=True)
     for ax in axes.flat[n:]:
         ax.set_visible(False)
     return fig, list(axes.flat[:n])
@@ -207,12 +216,12 @@ def _marker_size(fig, ax, case, points):
     return float(np.clip(d * d, 0.05, 40.0))
 
 
-def _histories(plt, probes, case, kind, path):
+def _histories(probes, case, kind, path):
     rows = [p for p in probes if p["kind"] == kind]
     if not rows:
         return None
-    fig, axes = plt.subplots(len(rows), 1, figsize=(8, 2.4 * len(rows) + 0.4), squeeze=False,
-                             sharex=True, constrained_layout=True)
+    fig = _figure((8, 2.4 * len(rows) + 0.6))
+    axes = fig.subplots(len(rows), 1, squeeze=False, sharex=True)
     for ax, p in zip(axes[:, 0], rows):
         if kind == "wave_gauge":
             scale, unit = (1000.0, "mm") if np.nanmax(np.abs(p["value"]), initial=0) < 0.1 else (1.0, "m")
@@ -233,7 +242,6 @@ def _histories(plt, probes, case, kind, path):
     name = case.name if case is not None else ""
     fig.suptitle(f"{name} {'wave heights' if kind == 'wave_gauge' else 'pressures'}".strip())
     fig.savefig(path, dpi=120)
-    plt.close(fig)
     return path
 
 
@@ -245,11 +253,11 @@ def _aspect(case, snaps):
     return float(span[0] / max(span[1], 1e-12))
 
 
-def _velocity(plt, snaps, case, walls, path):
+def _velocity(snaps, case, walls, path):
     snaps = [s for s in snaps if s.velocity is not None and s.position is not None]
     if not snaps:
         return None
-    fig, axes = _panels(plt, len(snaps), case, _aspect(case, snaps))
+    fig, axes = _panels(len(snaps), case, _aspect(case, snaps))
     vmax = max(float(np.nanmax(np.linalg.norm(s.velocity, axis=1), initial=0.0)) for s in snaps) or 1.0
     n = len(snaps[0].position)
     stride = max(1, int(math.ceil(n / 2500)))  # a readable number of arrows
@@ -268,38 +276,37 @@ def _velocity(plt, snaps, case, walls, path):
     fig.colorbar(q, ax=axes, shrink=0.8, label="|v| relative to the tank [m/s]")
     fig.suptitle(f"{case.name + ': ' if case is not None else ''}velocity (tank frame)")
     fig.savefig(path, dpi=130)
-    plt.close(fig)
     return path
 
 
-def _pressure_field(plt, snaps, case, walls, path):
+def _pressure_field(snaps, case, walls, path):
     snaps = [s for s in snaps if s.pressure is not None and s.position is not None]
     if not snaps:
         return None
-    fig, axes = _panels(plt, len(snaps), case, _aspect(case, snaps))
+    fig, axes = _panels(len(snaps), case, _aspect(case, snaps))
     hi = max(float(np.nanpercentile(s.pressure, 99.5)) for s in snaps)
     lo = min(0.0, min(float(np.nanpercentile(s.pressure, 0.5)) for s in snaps))
     factor, unit = (1e-3, "kPa") if max(abs(hi), abs(lo)) >= 1e4 else (1.0, "Pa")
-    sc = None
+    sc = ms = None
     for ax, s in zip(axes, snaps):
         _tank(ax, case, walls)
         _limits(ax, case, s.position)
-        ms = _marker_size(fig, ax, case, s.position) if sc is None else ms
+        if ms is None:
+            ms = _marker_size(fig, ax, case, s.position)
         sc = ax.scatter(s.position[:, 0], s.position[:, 1], c=s.pressure * factor, s=ms, marker="s",
                         linewidths=0, cmap="jet", vmin=lo * factor, vmax=hi * factor, zorder=2)
         ax.set_title(f"t = {s.t:.3f} s", fontsize=10)
     fig.colorbar(sc, ax=axes, shrink=0.8, label=f"p [{unit}]")
     fig.suptitle(f"{case.name + ': ' if case is not None else ''}pressure field (tank frame)")
     fig.savefig(path, dpi=130)
-    plt.close(fig)
     return path
 
 
-def _particles(plt, snaps, case, walls, path):
+def _particles(snaps, case, walls, path):
     snaps = [s for s in snaps if s.position is not None]
     if not snaps:
         return None
-    fig, axes = _panels(plt, len(snaps), case, _aspect(case, snaps))
+    fig, axes = _panels(len(snaps), case, _aspect(case, snaps))
     ms = None
     for ax, s in zip(axes, snaps):
         _tank(ax, case, walls)
@@ -311,7 +318,6 @@ def _particles(plt, snaps, case, walls, path):
         ax.set_title(f"t = {s.t:.3f} s", fontsize=10)
     fig.suptitle(f"{case.name + ': ' if case is not None else ''}particles (tank frame)")
     fig.savefig(path, dpi=130)
-    plt.close(fig)
     return path
 
 
@@ -322,10 +328,6 @@ def plot_results(results_path, out_dir=None, times: Optional[Sequence[float]] = 
     times:   snapshot times for the field figures (the nearest stored snapshot is used);
              default: four (six for particles) spread over the run.
     """
-    import matplotlib
-    matplotlib.use("Agg", force=False) if matplotlib.get_backend().lower() != "agg" else None
-    import matplotlib.pyplot as plt
-
     results_path = Path(results_path)
     if not results_path.is_file():
         raise FileNotFoundError(f"no results file {results_path}")
@@ -334,18 +336,17 @@ def plot_results(results_path, out_dir=None, times: Optional[Sequence[float]] = 
     data = _read(results_path)
     case, walls = data["case"], data["walls"]
     written = []
-    with plt.style.context("default"):
-        for kind, name in (("wave_gauge", "wave_height.png"), ("pressure", "pressure.png")):
-            p = _histories(plt, data["probes"], case, kind, out / name)
+    for kind, name in (("wave_gauge", "wave_height.png"), ("pressure", "pressure.png")):
+        p = _histories(data["probes"], case, kind, out / name)
+        if p:
+            written.append(p)
+    snaps4 = _pick(data["snapshots"], times, 4)
+    snaps6 = _pick(data["snapshots"], times, 6)
+    for fn, snaps, name in ((_velocity, snaps4, "velocity.png"),
+                            (_pressure_field, snaps4, "pressure_field.png"),
+                            (_particles, snaps6, "particles.png")):
+        if snaps:
+            p = fn(snaps, case, walls, out / name)
             if p:
                 written.append(p)
-        snaps4 = _pick(data["snapshots"], times, 4)
-        snaps6 = _pick(data["snapshots"], times, 6)
-        for fn, snaps, name in ((_velocity, snaps4, "velocity.png"),
-                                (_pressure_field, snaps4, "pressure_field.png"),
-                                (_particles, snaps6, "particles.png")):
-            if snaps:
-                p = fn(plt, snaps, case, walls, out / name)
-                if p:
-                    written.append(p)
     return written

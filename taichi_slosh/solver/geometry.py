@@ -48,11 +48,11 @@ def place_fluid(case: Case) -> FluidLayout:
     for b in case.fluid_blocks:
         x0, x1 = b.x_min, block_x_max(b, case.tank)
         nx, sx = _spacing(x1 - x0, dx)
-        ny, sy = _spacing(b.height, dx)
         xs = x0 + (np.arange(nx) + 0.5) * sx
         surface = b.height + b.wave_amplitude * np.cos(b.wave_mode * np.pi * (xs - x0) / (x1 - x0))
-        rows = np.rint(surface / sy).astype(int)
-        for x, top, n in zip(xs, surface, rows):
+        for x, top in zip(xs, surface):
+            # each column fills exactly up to its surface: a wave smaller than dx survives
+            n, sy = _spacing(top, dx)
             ys = (np.arange(n) + 0.5) * sy
             pos.append(np.column_stack([np.full(n, x), ys]))
             surf.append(np.full(n, top))

@@ -97,6 +97,7 @@ class FluidParticles:
         # per-particle gradient data, only where a term needs it
         if terms_.kgc:
             self.L = ti.Matrix.field(DIM, DIM, float, n)
+            self.support_sum = ti.field(float, n)   # sum_j V_j W_ij, fluid and walls: 1 inside
         if terms_.turbulence:
             self.R = ti.Matrix.field(DIM, DIM, float, n)
             self.nu_t = ti.field(float, n)
@@ -164,6 +165,7 @@ class Solver:
         self.nu = case.fluid.viscosity
         f = case.features
         self.kgc_min_det = f.kgc_min_det
+        self.kgc_min_support = f.kgc_min_support
         self.cs = f.smagorinsky
         self.ci = f.isotropic_coefficient
         self.delta = f.density_diffusion
@@ -353,6 +355,7 @@ class Solver:
         for i in range(self.fluid.n):
             xi, vi = self.fluid.x[i], self.fluid.v[i]
             M = ti.Matrix.zero(float, DIM, DIM)   # sum V_j grad W (x) (x_j - x_i)
+            support = kernel_value(0.0, self.h) * self.fluid.mass[i] / self.fluid.rho[i]
             G = ti.Matrix.zero(float, DIM, DIM)   # sum V_j (v_j - v_i) (x) grad W
             ci = self.fluid_grid.cell_coords(xi)
             for off in range(9):
@@ -365,6 +368,7 @@ class Solver:
                         V = self.fluid.mass[j] / self.fluid.rho[j]
                         M += V * gw.outer_product(-x_ij)
                         G += V * (self.fluid.v[j] - vi).outer_product(gw)
+                        support += V * kernel_value(r, self.h)
             wi = self.wall_grid.cell_coords(xi)
             for off in range(9):
                 begin, end = self.wall_grid.cell_range(wi + ti.Vector([off // 3 - 1, off % 3 - 1]))
@@ -376,6 +380,7 @@ class Solver:
                         V = self.walls.mass[b] / self.walls.rho[b]
                         M += V * gw.outer_product(-x_ib)
                         G += V * (self.walls.v[b] - vi).outer_product(gw)
+                        support += V * kernel_value(r, self.h)
             L = ti.Matrix.identity(float, DIM)
             if ti.static(self.terms.kgc):
                 if M.determinant() > self.kgc_min_det:
@@ -383,6 +388,7 @@ class Solver:
                 else:
                     ti.atomic_add(self.status[3], 1.0)
                 self.fluid.L[i] = L
+                self.fluid.support_sum[i] = support
             if ti.static(self.terms.turbulence):
                 S = terms.strain_rate(G @ L.transpose())
                 nu_t = terms.eddy_viscosity(S, self.cs, self.h)
@@ -436,13 +442,24 @@ class Solver:
             L = self.fluid.L[i]
         return L
 
+    @ti.func
+    def pressure_correction(self, i):
+        """L_i for the pressure term only where the kernel support is complete: in the
+        symmetric form (6), L_i on a free-surface particle amplifies the p_i sum_j grad W
+        push and the column no longer rests on the bottom (measured: -3.7% bottom pressure)."""
+        L = ti.Matrix.identity(float, DIM)
+        if ti.static(self.terms.kgc):
+            if self.fluid.support_sum[i] >= self.kgc_min_support:
+                L = self.fluid.L[i]
+        return L
+
     # ---------------------------------------------------------------- momentum (Eq. 6)
     @ti.kernel
     def momentum(self, gx: float, gy: float, omega: float, alpha: float):
         for i in range(self.fluid.n):
             xi, vi, rhoi = self.fluid.x[i], self.fluid.v[i], self.fluid.rho[i]
             pi = self.pressure(rhoi)
-            Li = self.correction(i)
+            Li = self.pressure_correction(i)
             Ri = ti.Matrix.zero(float, DIM, DIM)
             if ti.static(self.terms.turbulence):
                 Ri = self.fluid.R[i]

@@ -1,0 +1,107 @@
+"""The command line: files written, bad input rejected before compilation, unstable runs."""
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+import pytest
+
+from taichi_slosh.cli import main
+
+CASE_TOML = """
+name = "mine"
+description = "a user case"
+[tank]
+length = {length}
+height = 0.3
+[[fluid_block]]
+height = {fill}
+[[probe]]
+name = "gauge"
+kind = "wave_gauge"
+x = {probe_x}
+[numerics]
+dx = {dx}
+t_end = 0.05
+"""
+
+
+def write_case(tmp_path, length=0.4, fill=0.1, probe_x=0.05, dx=0.01):
+    path = tmp_path / "mine.toml"
+    path.write_text(CASE_TOML.format(length=length, fill=fill, probe_x=probe_x, dx=dx))
+    return str(path)
+
+
+def run_cli(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "taichi_slosh", *args], capture_output=True, text=True,
+                          cwd=cwd, timeout=600)
+
+
+def test_cli_writes_results_and_plot(tmp_path):
+    out = tmp_path / "run"
+    r = run_cli("free_oscillation", "--dx", "0.025", "--t-end", "0.2", "--out", str(out), "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert (out / "probes.png").stat().st_size > 1000
+    with h5py.File(out / "results.h5", "r") as f:
+        t = f["probes/gauge/t"][:]
+        v = f["probes/gauge/value"][:]
+        assert len(t) == len(v) >= 20 and t[-1] == pytest.approx(0.2, abs=0.011)
+        assert np.all(np.abs(v) < 0.01)                 # m, a 5 mm wave
+        assert f.attrs["status"] == "finished"
+        assert "numerics" in f.attrs["case"] and f.attrs["version"]
+        snaps = sorted(f["snapshots"])
+        assert len(snaps) >= 1
+        p = f["snapshots"][snaps[-1]]["pressure"][:]
+        assert p.max() == pytest.approx(1000 * 9.81 * 0.2, rel=0.15)   # Pa, bottom of 0.2 m
+        assert f["walls/position"].shape[1] == 2
+
+
+def test_list_names_every_case(capsys):
+    assert main(["list"]) == 0
+    out = capsys.readouterr().out
+    for name in ("pitch", "surge", "baffle_d30", "pitch_pressure_4deg", "hydrostatic"):
+        assert name in out
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    (dict(fill=0.35), "fluid_block[0].height"),     # fill above the tank
+    (dict(length=-1.0), "tank.length"),              # negative size
+    (dict(probe_x=0.5), "probe[0].x"),               # probe outside the tank
+    (dict(dx=0.05), "numerics.dx"),                  # fewer than 6 particles across the fill
+    (dict(dx=1e-6), "numerics.dx"),                  # would not fit in memory
+])
+def test_bad_case_file_is_rejected_with_the_field(tmp_path, capsys, kwargs, field):
+    assert main([write_case(tmp_path, **kwargs), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert field in err and err.count("\n") == 1
+
+
+def test_unknown_case_and_option(capsys):
+    assert main(["no_such_case"]) == 2
+    assert "unknown case" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as e:
+        main(["pitch", "--no-such-option"])
+    assert e.value.code == 2
+    assert main(["pitch", "--set", "kgc=maybe"]) == 2
+    assert "features.kgc" in capsys.readouterr().err
+
+
+def test_bad_input_needs_no_taichi(tmp_path):
+    # validation happens before Taichi is even imported
+    code = ("import sys; from taichi_slosh.cli import main; rc = main([sys.argv[1]]); "
+            "assert 'taichi' not in sys.modules; sys.exit(rc)")
+    r = subprocess.run([sys.executable, "-c", code, write_case(tmp_path, fill=0.5)], capture_output=True, text=True)
+    assert r.returncode == 2 and "fluid_block[0].height" in r.stderr
+
+
+def test_unstable_run_stops_with_code_3_and_readable_results(tmp_path):
+    out = tmp_path / "bad"
+    # a time step ten times the acoustic limit: the state blows up within a few steps
+    r = run_cli(write_case(tmp_path), "--set", "numerics.cfl=1.0", "--set", "numerics.sound_speed=0.3",
+                "--set", "numerics.force_factor=1.0", "--t-end", "1.0", "--out", str(out), "--quiet")
+    assert r.returncode == 3, r.stdout + r.stderr
+    assert "t =" in r.stderr and "step" in r.stderr
+    with h5py.File(out / "results.h5", "r") as f:
+        assert f.attrs["status"].startswith("unstable")
+        assert len(f["probes/gauge/t"]) >= 1

@@ -1,0 +1,64 @@
+"""VALIDATION.md 2: linear sloshing. Free oscillation period; short surge and pitch runs."""
+import math
+
+import numpy as np
+import pytest
+
+import taichi_slosh as ts
+from taichi_slosh.theory import natural_frequency, wave_elevation
+from helpers import free_oscillation_case, surge_case
+
+
+def zero_crossing_period(t, eta):
+    s = np.sign(eta - eta.mean())
+    idx = np.nonzero(np.diff(s) != 0)[0]
+    # interpolated crossing times
+    tc = t[idx] - (eta[idx] - eta.mean()) * (t[idx + 1] - t[idx]) / (eta[idx + 1] - eta[idx])
+    return 2 * np.mean(np.diff(tc))
+
+
+def test_first_mode_period_matches_linear_theory():
+    case = free_oscillation_case()
+    sim = ts.Simulation(case)
+    sim.run()
+    t, eta = sim.probe("gauge")
+    period = zero_crossing_period(t, eta)
+    expected = 2 * math.pi / natural_frequency(0.3, 0.12)
+    print(f"period {period:.4f} s, linear theory {expected:.4f} s, error {100 * (period / expected - 1):.2f}%")
+    assert period == pytest.approx(expected, rel=0.03)
+    # the gauge starts near the crest of the cosine surface
+    assert eta[0] == pytest.approx(case.fluid_blocks[0].wave_amplitude * math.cos(math.pi * 0.02 / 0.3), abs=0.0015)
+
+
+def test_short_surge_run_is_bounded_and_fills_probes():
+    case = surge_case()
+    sim = ts.Simulation(case)
+    sim.run()
+    t, eta = sim.probe("gauge")
+    n_expected = int(round(case.numerics.t_end / case.numerics.probe_interval)) + 1
+    assert abs(len(t) - n_expected) <= 1
+    assert np.all(np.isfinite(eta))
+    ref = wave_elevation(case, 0.05, t)
+    # linear theory near the wall: the SPH gauge follows it to within a third of its range
+    assert np.max(np.abs(eta - ref)) < 0.35 * np.ptp(ref) + case.numerics.dx / 2
+    tw, pw = sim.probe("wall")
+    assert np.all(np.isfinite(pw)) and pw.min() > 0
+    # wall pressure at 0.3 m depth swings about rho g (h - y)
+    assert np.mean(pw) == pytest.approx(1000 * 9.81 * 0.3, rel=0.15)
+
+
+def test_short_pitch_run_is_bounded_and_fills_probes():
+    case = ts.load_case("pitch")
+    case.numerics.dx = 0.005
+    case.numerics.t_end = 0.4
+    sim = ts.Simulation(case)
+    sim.run()
+    for name in ("gauge", "gauge_right"):
+        t, eta = sim.probe(name)
+        assert len(t) >= 40 and np.all(np.isfinite(eta))
+        assert np.abs(eta).max() < case.tank.height - case.fluid_blocks[0].height
+    # the forcing moves the water at both ends by more than a tenth of a spacing
+    for name in ("gauge", "gauge_right"):
+        assert np.abs(sim.probe(name)[1]).max() > 0.1 * case.numerics.dx
+    x = sim.positions()
+    assert x[:, 0].min() > 0 and x[:, 0].max() < case.tank.length and x[:, 1].min() > 0

@@ -1,0 +1,129 @@
+"""Pair terms and corrections against hand-computed values (VALIDATION.md 5)."""
+import math
+
+import numpy as np
+import pytest
+import taichi as ti
+
+import taichi_slosh as ts
+from taichi_slosh.solver import terms
+from helpers import hydrostatic_case
+
+
+def hand_repulsive(r, h, dd, c2):
+    """Eq. (25)-(28) written out by hand for a pair on the x axis."""
+    if not 0 < r < dd:
+        return 0.0
+    chi = 1 - r / dd
+    eta = r / (0.75 * h)
+    if eta <= 2 / 3:
+        f = 2 / 3
+    elif eta <= 1:
+        f = 2 * eta - 1.5 * eta**2
+    elif eta < 2:
+        f = 0.5 * (2 - eta) ** 2
+    else:
+        f = 0.0
+    return 0.01 * c2 * chi * f / r
+
+
+@pytest.fixture(scope="module")
+def sim():
+    return ts.Simulation(hydrostatic_case(dx=0.02, t_end=0.01))
+
+
+def test_repulsive_force_matches_hand_values(sim):
+    dd, h, c2 = 0.01, 0.013, 400.0
+    rs = np.array([0.001, 0.003, 0.0049, 0.006, 0.0072, 0.0085, 0.0099, 0.0101, 0.02])
+    out = ti.Vector.field(2, float, len(rs))
+    r_field = ti.field(float, len(rs))
+    r_field.from_numpy(rs)
+
+    @ti.kernel
+    def evaluate():
+        for k in range(r_field.shape[0]):
+            x = ti.Vector([r_field[k], 0.0])
+            out[k] = terms.repulsive_force(x, r_field[k], h, dd, c2)
+
+    evaluate()
+    got = out.to_numpy()
+    expected = [hand_repulsive(r, h, dd, c2) for r in rs]
+    # spot values worked by hand: r = 0.003 -> eta = 0.3077, f = 2/3, chi = 0.7
+    assert expected[1] == pytest.approx(0.01 * 400 * 0.7 * (2 / 3) / 0.003)
+    np.testing.assert_allclose(got[:, 0], expected, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(got[:, 1], 0.0, atol=1e-15)
+    assert got[-2, 0] == 0.0 and got[-1, 0] == 0.0   # beyond the initial spacing: no force
+
+
+def _disorder(sim, seed, amplitude=0.2):
+    """Perturb the fluid particles by up to `amplitude` dx and re-bin them."""
+    rng = np.random.default_rng(seed)
+    x = sim.solver.fluid.x.to_numpy()
+    dx = sim.case.numerics.dx
+    x += rng.uniform(-amplitude, amplitude, x.shape) * dx
+    sim.solver.fluid.x.from_numpy(x)
+    sim.solver.sort()
+    return x
+
+
+def test_kgc_reproduces_linear_gradients_on_a_disordered_cloud(sim):
+    s = sim.solver
+    _disorder(sim, seed=1)
+    s.interpolate_walls(0.0, -9.81, 0.0, 0.0)
+    s.prepare_gradients()
+    grad = ti.Vector.field(2, float, s.fluid.n)
+    a, b = 0.7, np.array([1.3, -2.1])
+    s.gradient_of_linear(a, b[0], b[1], grad)
+    g = grad.to_numpy()
+    L = s.fluid.L.to_numpy()
+    corrected = np.abs(np.linalg.det(L) - 1) > 1e-12      # where L_i is applied
+    x = s.fluid.x.to_numpy()
+    h = s.h
+    cut = (x[:, 1] > 0.3 - 2 * h) | (x[:, 0] < 2 * h) | (x[:, 1] < 2 * h)  # free surface or wall in the support
+    assert np.count_nonzero(corrected & cut) > 20
+    err = np.abs(g[corrected] - b).max()
+    assert err < 1e-10
+    # the plain gradient is not exact on the same cloud
+    s.fluid.L.from_numpy(np.tile(np.eye(2), (s.fluid.n, 1, 1)))
+    s.gradient_of_linear(a, b[0], b[1], grad)
+    assert np.abs(grad.to_numpy() - b).max() > 1e-2
+    s.prepare_gradients()
+
+
+def test_shepard_density_reproduces_a_constant(sim):
+    s = sim.solver
+    _disorder(sim, seed=2, amplitude=0.3)
+    s.fluid.rho.fill(1012.5)
+    s.walls.rho.fill(1012.5)
+    s.shepard_density()
+    np.testing.assert_allclose(s.fluid.rho.to_numpy(), 1012.5, rtol=1e-12)
+
+
+def test_eddy_viscosity_of_uniform_shear(sim):
+    s = sim.solver
+    _disorder(sim, seed=3)
+    shear = 2.5
+    x = s.fluid.x.to_numpy()
+    v = np.zeros_like(x)
+    v[:, 0] = shear * x[:, 1]
+    s.fluid.v.from_numpy(v)
+    s.interpolate_walls(0.0, -9.81, 0.0, 0.0)
+    s.prepare_gradients()
+    nu_t = s.fluid.nu_t.to_numpy()
+    h = s.h
+    interior = (x[:, 0] > 2.5 * h) & (x[:, 0] < 0.6 - 2.5 * h) & (x[:, 1] > 2.5 * h) & (x[:, 1] < 0.3 - 2.5 * h)
+    assert np.count_nonzero(interior) > 50
+    expected = (sim.case.features.smagorinsky * h) ** 2 * shear
+    np.testing.assert_allclose(nu_t[interior], expected, rtol=1e-6)
+    s.fluid.v.fill(0.0)
+
+
+def test_lattice_sum_matches_validation(sim):
+    from taichi_slosh.solver.kernel import kernel_value_np
+    dx = 1.0
+    h = 1.3 * dx
+    i, j = np.meshgrid(np.arange(-4, 5), np.arange(-4, 5))
+    r = np.hypot(i, j) * dx
+    assert np.sum(kernel_value_np(r, h)) * dx**2 == pytest.approx(0.99995, abs=5e-5)
+    top = j <= 0
+    assert np.sum(kernel_value_np(r[top], h)) * dx**2 == pytest.approx(0.763, abs=1e-3)
