@@ -154,20 +154,28 @@ def _figure(figsize):
     return fig
 
 
-def _grid(n):
-    cols = 1 if n == 1 else 2 if n <= 4 else 3
+def _grid(n, aspect):
+    if aspect >= 2.5:                      # long, shallow tanks: wide panels
+        cols = 1 if n <= 4 else 2
+    else:
+        cols = 1 if n == 1 else 2 if n <= 4 else 3
     return math.ceil(n / cols), cols
 
 
 def _panels(n, case, aspect_hint):
-    rows, cols = _grid(n)
-    w = 5.0 * cols
-    h = max(1.6, min(4.5, 5.0 / aspect_hint)) * rows + 0.6
+    rows, cols = _grid(n, aspect_hint)
+    w = (9.0 if cols == 1 and aspect_hint >= 2.5 else 5.0) * cols
+    h = max(1.6, min(4.5, w / cols / aspect_hint)) * rows + 0.6
     fig = _figure((w, h))
     axes = fig.subplots(rows, cols, squeeze=False, sharex=True, sharey=True)
     for ax in axes.flat[n:]:
         ax.set_visible(False)
     return fig, list(axes.flat[:n])
+
+
+def _outer(axes):
+    for ax in axes:
+        ax.label_outer()
 
 
 def _tank(ax, case, walls):
@@ -253,26 +261,38 @@ def _aspect(case, snaps):
     return float(span[0] / max(span[1], 1e-12))
 
 
+def _thin(points, case, target):
+    """Indices of about `target` points, one per cell of a square grid, and the cell size."""
+    n = len(points)
+    dx = case.numerics.dx if case is not None else None
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    if dx is None:
+        dx = math.sqrt(max(float(np.prod(hi - lo)), 1e-12) / max(n, 1))
+    cell = dx * max(1.0, math.sqrt(n / target))
+    ij = np.floor((points - lo) / cell).astype(np.int64)
+    _, keep = np.unique(ij[:, 0] * (int(ij[:, 1].max(initial=0)) + 1) + ij[:, 1], return_index=True)
+    return np.sort(keep), cell
+
+
 def _velocity(snaps, case, walls, path):
     snaps = [s for s in snaps if s.velocity is not None and s.position is not None]
     if not snaps:
         return None
     fig, axes = _panels(len(snaps), case, _aspect(case, snaps))
     vmax = max(float(np.nanmax(np.linalg.norm(s.velocity, axis=1), initial=0.0)) for s in snaps) or 1.0
-    n = len(snaps[0].position)
-    stride = max(1, int(math.ceil(n / 2500)))  # a readable number of arrows
-    span = (case.tank.length if case is not None else
-            float(np.ptp(snaps[0].position[:, 0])) or 1.0)
     q = None
     for ax, s in zip(axes, snaps):
         _tank(ax, case, walls)
-        p, v = s.position[::stride], s.velocity[::stride]
+        keep, spacing = _thin(s.position, case, 900)
+        p, v = s.position[keep], s.velocity[keep]
         speed = np.linalg.norm(v, axis=1)
-        # arrows in data units: the fastest is 1/12 of the tank's length
+        # arrows in data units: the fastest spans two arrow spacings
         q = ax.quiver(p[:, 0], p[:, 1], v[:, 0], v[:, 1], speed, cmap="viridis", clim=(0, vmax),
-                      angles="xy", scale_units="xy", scale=vmax / (span / 12.0), width=0.0025, zorder=2)
+                      angles="xy", scale_units="xy", scale=vmax / (2.0 * spacing), width=0.002,
+                      headwidth=3.5, headlength=4, headaxislength=3.5, zorder=2)
         ax.set_title(f"t = {s.t:.3f} s", fontsize=10)
         _limits(ax, case, s.position)
+    _outer(axes)
     fig.colorbar(q, ax=axes, shrink=0.8, label="|v| relative to the tank [m/s]")
     fig.suptitle(f"{case.name + ': ' if case is not None else ''}velocity (tank frame)")
     fig.savefig(path, dpi=130)
@@ -296,6 +316,7 @@ def _pressure_field(snaps, case, walls, path):
         sc = ax.scatter(s.position[:, 0], s.position[:, 1], c=s.pressure * factor, s=ms, marker="s",
                         linewidths=0, cmap="jet", vmin=lo * factor, vmax=hi * factor, zorder=2)
         ax.set_title(f"t = {s.t:.3f} s", fontsize=10)
+    _outer(axes)
     fig.colorbar(sc, ax=axes, shrink=0.8, label=f"p [{unit}]")
     fig.suptitle(f"{case.name + ': ' if case is not None else ''}pressure field (tank frame)")
     fig.savefig(path, dpi=130)
@@ -316,6 +337,7 @@ def _particles(snaps, case, walls, path):
         ax.scatter(s.position[:, 0], s.position[:, 1], s=ms, color=FLUID_COLOUR, marker="o",
                    linewidths=0, zorder=2)
         ax.set_title(f"t = {s.t:.3f} s", fontsize=10)
+    _outer(axes)
     fig.suptitle(f"{case.name + ': ' if case is not None else ''}particles (tank frame)")
     fig.savefig(path, dpi=130)
     return path
