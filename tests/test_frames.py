@@ -314,3 +314,59 @@ def test_show_without_display(monkeypatch):
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
     with pytest.raises(RuntimeError, match="^no display: "):
         show(object())
+
+
+def test_show_loop_offscreen(still_sim, tmp_path, monkeypatch):
+    """The live loop on an offscreen GGUI window, with scripted key presses: it advances to
+    t_end, cycles the colour field, saves a screenshot, pauses, and ends when closed."""
+    import types
+    import taichi as ti
+    from taichi_slosh.output import frames, interactive
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("DISPLAY", ":0")
+    script = {2: "c", 3: "c", 4: "s", 5: ti.ui.SPACE, 7: ti.ui.SPACE}
+    seen = {"shows": 0}
+
+    class FakeWindow:
+        running = True
+
+        def __init__(self, real):
+            self.real = real
+
+        def get_events(self, tag=None):
+            key = script.get(seen["shows"])
+            return [types.SimpleNamespace(key=key)] if key else []
+
+        def get_gui(self):
+            return self.real.get_gui()
+
+        def show(self):                 # an offscreen window cannot be shown: read it back
+            self.real.get_image_buffer_as_numpy()
+            seen["shows"] += 1
+            if seen["shows"] >= 12:
+                self.running = False
+
+    class Offscreen(frames._GGUIRenderer):
+        def __init__(self, size, precision="f64", show_window=True, title=""):
+            try:
+                super().__init__(size, precision, show_window=False, title=title)
+            except RuntimeError as err:
+                if _ggui_unavailable(err):
+                    pytest.skip(f"Vulkan unavailable for GGUI here: {err}")
+                raise
+            self.window = FakeWindow(self.window)
+
+    monkeypatch.setattr(interactive, "_GGUIRenderer", Offscreen)
+    sim = still_sim
+    n = sim.case.numerics
+    saved = n.t_end
+    n.t_end = sim.t + 0.004
+    try:
+        interactive.show(sim, "pressure", size=(160, 90))
+    finally:
+        n.t_end, t_end = saved, n.t_end
+    assert seen["shows"] == 12
+    assert sim.t == pytest.approx(t_end)
+    shots = list(tmp_path.glob("hydrostatic_t*.png"))
+    assert len(shots) == 1
+    assert not (tmp_path / "imgui.ini").exists()

@@ -166,7 +166,7 @@ def _cwd(path):
 
 
 def _quiet_taichi():
-    """GGUI's staging kernels warn 'f32 <- f64' under default_fp=f64; hush them once."""
+    """GGUI's staging kernels warn 'f32 <- f64' under default_fp=f64; hush them while GGUI draws."""
     import taichi as ti
     levels = ["trace", "debug", "info", "warn", "error", "critical"]
     current = next((lv for lv in levels if ti._logging.is_logging_effective(lv)), "info")
@@ -212,18 +212,18 @@ class _GGUIRenderer:
         self.canvas = self.window.get_canvas()
         self._finalizer = weakref.finalize(self, _destroy_window, self.window, self._tmp)
         self._fields = {}
-        self._warm = False
 
     def cwd(self):
         """Run GGUI calls in the private CWD (ImGui may write imgui.ini there)."""
         return _cwd(self._tmp)
 
     def _field(self, key, n, dim):
-        """A Taichi f32 vector field of n entries, kept between frames."""
+        """A Taichi f32 vector field of n entries, kept between frames (GGUI compiles its
+        staging kernels per field, so a field is made once per key and size)."""
         ti = self.ti
-        f = self._fields.get(key)
-        if f is None or f.shape[0] != n:
-            f = self._fields[key] = ti.Vector.field(dim, ti.f32, shape=max(n, 1))
+        f = self._fields.get((key, n))
+        if f is None:
+            f = self._fields[(key, n)] = ti.Vector.field(dim, ti.f32, shape=max(n, 1))
         return f
 
     def _normalised(self, px):
@@ -234,8 +234,7 @@ class _GGUIRenderer:
     def paint(self, scene: _Scene) -> None:
         """Issue the canvas commands for a scene (shown by window.show() or read back)."""
         H = self.height
-        quiet = _quiet_taichi() if not self._warm else contextlib.nullcontext()
-        with quiet, self.cwd():
+        with _quiet_taichi(), self.cwd():
             c = self.canvas
             c.set_background_color(tuple(v / 255.0 for v in BACKGROUND))
             n = len(scene.points)
@@ -259,7 +258,6 @@ class _GGUIRenderer:
                 c.lines(lv, width=width / H, color=tuple(v / 255.0 for v in WALL_COLOUR))
                 # round joints, as in the fallback
                 c.circles(lv, radius=width / 2 / H, color=tuple(v / 255.0 for v in WALL_COLOUR))
-        self._warm = True
 
     def draw(self, scene: _Scene) -> np.ndarray:
         self.paint(scene)
