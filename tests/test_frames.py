@@ -370,3 +370,11 @@ def test_show_loop_offscreen(still_sim, tmp_path, monkeypatch):
     shots = list(tmp_path.glob("hydrostatic_t*.png"))
     assert len(shots) == 1
     assert not (tmp_path / "imgui.ini").exists()
+
+
+def test_stale_frames_are_removed(tmp_path):
+    (tmp_path / "frames").mkdir()
+    (tmp_path / "frames" / "frame_00042.png").write_bytes(b"old")
+    (tmp_path / "frames" / "notes.txt").write_text("kept")
+    make_recorder(ts.load_case("hydrostatic"), tmp_path, "fallback")
+    assert sorted(p.name for p in (tmp_path / "frames").iterdir()) == ["notes.txt"]

@@ -306,7 +306,9 @@ class FrameRecorder:
              speed 0 .. the largest speed seen so far (never shrinking)
 
     Make it after the Simulation (GGUI needs Taichi initialised, and a later ti.init would
-    invalidate its window). `backend_name` says which renderer is in use.
+    invalidate its window). `backend_name` says which renderer is in use ("ggui" or
+    "fallback"); `backend_error` why GGUI was not, under "auto". Frames left in
+    out_dir/frames by an earlier run are deleted, so a video holds this run's only.
     """
 
     def __init__(self, case, out_dir, rate: float = 25.0, field: str = "pressure",
@@ -329,6 +331,8 @@ class FrameRecorder:
         self.out_dir = Path(out_dir).resolve()
         self.frames_dir = self.out_dir / "frames"
         self.frames_dir.mkdir(parents=True, exist_ok=True)
+        for old in self.frames_dir.glob("frame_*.png"):   # a new run: no stale frames in the video
+            old.unlink()
         self.layout = _Layout(case, size)
         self.vrange = tuple(vrange) if vrange is not None else None
         self._speed_max = 1e-2
