@@ -9,12 +9,17 @@ from taichi_slosh.theory import natural_frequency, wave_elevation
 from helpers import free_oscillation_case, surge_case
 
 
-def zero_crossing_period(t, eta):
-    s = np.sign(eta - eta.mean())
-    idx = np.nonzero(np.diff(s) != 0)[0]
-    # interpolated crossing times
-    tc = t[idx] - (eta[idx] - eta.mean()) * (t[idx + 1] - t[idx]) / (eta[idx + 1] - eta[idx])
-    return 2 * np.mean(np.diff(tc))
+def fitted_period(t, eta, guess):
+    """Period of the best least-squares fit a cos(w t) + b sin(w t) + c, w scanned
+    within 30% of the guess: robust to the particle noise riding on the gauge."""
+    best = None
+    for w in np.linspace(0.7, 1.3, 1201) * 2 * np.pi / guess:
+        A = np.column_stack([np.cos(w * t), np.sin(w * t), np.ones_like(t)])
+        res = np.linalg.lstsq(A, eta, rcond=None)[1]
+        r = float(res[0]) if len(res) else np.inf
+        if best is None or r < best[0]:
+            best = (r, w)
+    return 2 * np.pi / best[1]
 
 
 def test_first_mode_period_matches_linear_theory():
@@ -22,8 +27,8 @@ def test_first_mode_period_matches_linear_theory():
     sim = ts.Simulation(case)
     sim.run()
     t, eta = sim.probe("gauge")
-    period = zero_crossing_period(t, eta)
     expected = 2 * math.pi / natural_frequency(0.3, 0.12)
+    period = fitted_period(t, eta, expected)
     print(f"period {period:.4f} s, linear theory {expected:.4f} s, error {100 * (period / expected - 1):.2f}%")
     assert period == pytest.approx(expected, rel=0.03)
     # the gauge starts near the crest of the cosine surface

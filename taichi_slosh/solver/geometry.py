@@ -57,7 +57,11 @@ def place_fluid(case: Case) -> FluidLayout:
             pos.append(np.column_stack([np.full(n, x), ys]))
             surf.append(np.full(n, top))
             mass.append(np.full(n, rho0 * sx * sy))
-    return FluidLayout(np.concatenate(pos), np.concatenate(mass), np.concatenate(surf))
+    pos, mass, surf = np.concatenate(pos), np.concatenate(mass), np.concatenate(surf)
+    keep = np.ones(len(pos), bool)
+    for b in case.baffles:  # no fluid inside a baffle or on its plate
+        keep &= ~((np.abs(pos[:, 0] - b.x) < b.thickness / 2 + dx / 2) & (pos[:, 1] < b.height + dx / 2))
+    return FluidLayout(pos[keep], mass[keep], surf[keep])
 
 
 class _Walls:
