@@ -142,7 +142,8 @@ def run_case(case, args) -> int:
         from .output.frames import FrameRecorder
         recorder = FrameRecorder(case, out, rate=args.frame_rate, field=args.frame_field,
                                  size=args.frame_size, backend=args.frame_backend)
-        say(f"  frames: {recorder.backend_name} renderer, {args.frame_rate:g} per simulated second")
+        say(f"  frames: {recorder.backend_name} renderer, {args.frame_rate:g} per simulated second"
+            + (f" (GGUI unavailable: {recorder.backend_error})" if getattr(recorder, "backend_error", None) else ""))
 
     if args.show:
         from .output.interactive import show
@@ -195,7 +196,7 @@ def run_case(case, args) -> int:
         try:
             n = encode_video(os.path.join(out, "frames"), os.path.join(out, f"{case.name}.mp4"), args.frame_rate)
             say(f"  video: {os.path.join(out, case.name + '.mp4')} ({n} frames)")
-        except RuntimeError as err:
+        except (RuntimeError, FileNotFoundError) as err:
             print(f"warning: --video: {err}; the frames are kept in {os.path.join(out, 'frames')}", file=sys.stderr)
     say(summary(sim, stats, out))
     return code
