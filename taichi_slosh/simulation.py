@@ -85,23 +85,10 @@ class Simulation:
         gx, gy = frame_gravity(self.case, k)
         return gx, gy, k.angular_velocity, k.angular_acceleration
 
-    def _evaluate(self, dt: float = 0.0):
-        """Everything after the drift: see solver.step for the order."""
-        s = self.solver
-        s.sort()
-        args = self._kinematics()
-        s.interpolate_walls(*args)
-        if s.terms.kgc or s.terms.turbulence:
-            s.prepare_gradients()
-        if dt > 0.0:
-            s.update_density(dt, *args)
-            s.interpolate_walls(*args)
-        s.momentum(*args)
-        s.kick(dt)
-        interval = self.case.features.density_correction_interval
-        if dt > 0.0 and interval and self.steps % interval == 0:
-            s.shepard_density()
-        self._status = s.status.to_numpy()
+    def _evaluate(self):
+        """Accelerations at t = 0: a step of length zero."""
+        self.solver.advance(0.0, *self._kinematics(), 0)
+        self._status = self.solver.status.to_numpy()
         self._check()
         self.dt = self._next_dt()
 
@@ -130,10 +117,14 @@ class Simulation:
 
     def step(self) -> None:
         dt = self.dt
-        self.solver.drift(dt)
         self.t += dt
         self.steps += 1
-        self._evaluate(dt)
+        interval = self.case.features.density_correction_interval
+        shepard = int(bool(interval) and self.steps % interval == 0)
+        self.solver.advance(dt, *self._kinematics(), shepard)
+        self._status = self.solver.status.to_numpy()
+        self._check()
+        self.dt = self._next_dt()
 
     def advance_to(self, t_end: float, progress: Optional[Callable] = None) -> None:
         """Advance to t_end, sampling probes and snapshots on their intervals."""

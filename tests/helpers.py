@@ -15,7 +15,7 @@ def hydrostatic_case(preset="improved", dx=0.015, t_end=0.8, **settings):
 def free_oscillation_case(dx=0.0075, t_end=1.45, amplitude=0.003):
     return Case(name="free_small", tank=Tank(0.3, 0.25),
                 fluid_blocks=[FluidBlock(height=0.12, wave_amplitude=amplitude)],
-                probes=[Probe("gauge", "wave_gauge", 0.02)],
+                probes=[Probe("gauge", "wave_gauge", 0.075)],  # L/4: off the wall meniscus
                 numerics=Numerics(dx=dx, t_end=t_end, probe_interval=0.005, snapshot_interval=0.0))
 
 

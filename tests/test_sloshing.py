@@ -31,8 +31,8 @@ def test_first_mode_period_matches_linear_theory():
     period = fitted_period(t, eta, expected)
     print(f"period {period:.4f} s, linear theory {expected:.4f} s, error {100 * (period / expected - 1):.2f}%")
     assert period == pytest.approx(expected, rel=0.03)
-    # the gauge starts near the crest of the cosine surface
-    assert eta[0] == pytest.approx(case.fluid_blocks[0].wave_amplitude * math.cos(math.pi * 0.02 / 0.3), abs=0.0015)
+    # the gauge starts on the cosine surface
+    assert eta[0] == pytest.approx(case.fluid_blocks[0].wave_amplitude * math.cos(math.pi * 0.075 / 0.3), abs=0.0005)
 
 
 def test_short_surge_run_is_bounded_and_fills_probes():

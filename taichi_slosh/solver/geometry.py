@@ -136,7 +136,12 @@ def cfl_sound_speed(case: Case) -> float:
     delta = case.numerics.density_variation
     l = max(b.height + abs(b.wave_amplitude) for b in case.fluid_blocks)
     v_tank, a_tank = peak_tank_motion(case)
-    v_bulk = max(math.sqrt(2.0 * g * l), v_tank)  # free fall from the top of the fluid
+    # free fall from the highest point the liquid can reach: the top of the fill, raised by
+    # the tilt of a pitched tank (its far end lifts L sin(theta0) above the near one)
+    drop = l
+    if case.motion.pitch is not None:
+        drop += case.tank.length * math.sin(min(abs(case.motion.pitch.amplitude), math.pi / 2))
+    v_bulk = max(math.sqrt(2.0 * g * drop), v_tank)
     force = g + a_tank
     c2 = max(v_bulk**2 / delta, case.fluid.viscosity * v_bulk / (delta * l), force * l / delta)
     return math.sqrt(c2)

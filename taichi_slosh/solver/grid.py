@@ -1,20 +1,25 @@
-"""Uniform cell grid with a counting sort (cell size = kernel support 2h).
+"""Uniform cell grid with a counting sort (cell size = kernel support / SPAN).
 
 Moving particles are re-binned every step and their data reordered by cell, so that a
 cell's particles lie contiguously: neighbours of a cell are the ranges start[c]..start[c+1]
-of the 3x3 block around it. The prefix sum is a serial loop: cheap on the CPU, and
+of the (2 SPAN + 1)^2 block around it. SPAN = 2 (cells of size h) scans 42 h^2/dx^2
+candidates per particle instead of the 61 of 2h cells. The prefix sum is a serial loop: cheap on the CPU, and
 ti.algorithms.PrefixSumExecutor does not run there in Taichi 1.7.
 """
 import numpy as np
 import taichi as ti
 
 
+SPAN = 2
+
+
 @ti.data_oriented
 class CellGrid:
-    def __init__(self, lower, upper, cell_size, capacity):
+    def __init__(self, lower, upper, support, capacity):
         self.lower = tuple(float(v) for v in lower)
-        self.cell_size = float(cell_size)
-        self.shape = tuple(int(np.ceil((u - l) / cell_size)) + 1 for l, u in zip(lower, upper))
+        self.cell_size = float(support) / SPAN
+        self.stencil = (2 * SPAN + 1) ** 2
+        self.shape = tuple(int(np.ceil((u - l) / self.cell_size)) + 1 for l, u in zip(lower, upper))
         self.cells = self.shape[0] * self.shape[1]
         self.start = ti.field(ti.i32, shape=self.cells + 1)
         self.count = ti.field(ti.i32, shape=self.cells)
@@ -31,6 +36,12 @@ class CellGrid:
         return c[0] * self.shape[1] + c[1]
 
     @ti.func
+    def stencil_cell(self, c, k):
+        """The k-th cell of the block around cell c that covers a support."""
+        w = 2 * SPAN + 1
+        return c + ti.Vector([k // w - SPAN, k % w - SPAN])
+
+    @ti.func
     def cell_range(self, c):
         """Begin and end of cell c's particles; an empty range outside the grid."""
         begin, end = 0, 0
@@ -41,6 +52,10 @@ class CellGrid:
 
     @ti.kernel
     def bin(self, x: ti.template(), n: ti.i32):
+        self._bin(x, n)
+
+    @ti.func
+    def _bin(self, x: ti.template(), n: ti.i32):
         """Fill `order` so that order[slot] is the particle that goes to `slot`."""
         for k in range(self.cells):
             self.count[k] = 0

@@ -104,6 +104,10 @@ class FluidParticles:
 
     @ti.kernel
     def reorder(self, order: ti.template()):
+        self._reorder(order)
+
+    @ti.func
+    def _reorder(self, order: ti.template()):
         for k in range(self.n):
             i = order[k]
             self.x_s[k] = self.x[i]
@@ -213,6 +217,10 @@ class Solver:
     # ---------------------------------------------------------------- integration
     @ti.kernel
     def drift(self, dt: float):
+        self._drift(dt)
+
+    @ti.func
+    def _drift(self, dt: float):
         L, H = ti.static(self.tank)
         e = ti.static(0.5 * self.dx)  # the repulsive row: no fluid particle gets behind it
         for i in range(self.fluid.n):
@@ -233,6 +241,10 @@ class Solver:
 
     @ti.kernel
     def kick(self, dt: float):
+        self._kick(dt)
+
+    @ti.func
+    def _kick(self, dt: float):
         for k in ti.static(range(3)):
             self.status[k] = 0.0
         for i in range(self.fluid.n):
@@ -258,8 +270,8 @@ class Solver:
         moment = ti.Matrix.zero(float, 3, 3)           # MLS: sum W V P P^T, P = (1, x_j - x_b)
         rhs = ti.Matrix.zero(float, 3, 3)              # columns: scalar, v_x, v_y
         cb = self.fluid_grid.cell_coords(xb)
-        for off in range(9):
-            begin, end = self.fluid_grid.cell_range(cb + ti.Vector([off // 3 - 1, off % 3 - 1]))
+        for off in range(self.fluid_grid.stencil):
+            begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(cb, off))
             for j in range(begin, end):
                 xj = self.fluid.x[j]
                 r = (xb - xj).norm()
@@ -269,8 +281,8 @@ class Solver:
                     moment, rhs = self._accumulate(moment, rhs, wv, xj - xb, self._carried(rhoj, xb - xj, gb), self.fluid.v[j])
         if ti.static(from_repulsive):
             wb = self.wall_grid.cell_coords(xb)
-            for off in range(9):
-                begin, end = self.wall_grid.cell_range(wb + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.wall_grid.stencil):
+                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wb, off))
                 for j in range(begin, end):
                     if self.walls.kind[j] == REPULSIVE and self.walls.normal[j].dot(self.walls.normal[b]) > 0.0:
                         xj = self.walls.x[j]
@@ -293,10 +305,12 @@ class Solver:
             rho, p = 0.0, 0.0
             if ti.static(self.terms.wall_hydrostatic):
                 p = scalar
-                rho = self.rho0 + p / self.c2
             else:
-                rho = scalar
-                p = self.pressure(rho)
+                p = self.pressure(scalar)
+            # a wall pushes, it does not pull: with suction, a film running up a wall is drawn
+            # through the gaps of the repulsive row (measured in the pitch case)
+            p = ti.max(p, 0.0)
+            rho = self.rho0 + p / self.c2
             self.walls.rho[b] = rho
             self.walls.p[b] = p
             self.walls.v[b] = -ti.Vector([value[1], value[2]])  # no-slip, walls at rest (30)
@@ -331,12 +345,20 @@ class Solver:
 
     @ti.kernel
     def interpolate_repulsive(self, gx: float, gy: float, omega: float, alpha: float):
+        self._interpolate_repulsive(gx, gy, omega, alpha)
+
+    @ti.func
+    def _interpolate_repulsive(self, gx: float, gy: float, omega: float, alpha: float):
         for b in range(self.walls.n):
             if self.walls.kind[b] == REPULSIVE:
                 self.virtual_value(b, gx, gy, omega, alpha, False)
 
     @ti.kernel
     def interpolate_ghosts(self, gx: float, gy: float, omega: float, alpha: float):
+        self._interpolate_ghosts(gx, gy, omega, alpha)
+
+    @ti.func
+    def _interpolate_ghosts(self, gx: float, gy: float, omega: float, alpha: float):
         for b in range(self.walls.n):
             if self.walls.kind[b] == GHOST:
                 self.virtual_value(b, gx, gy, omega, alpha, True)
@@ -350,6 +372,10 @@ class Solver:
     # ---------------------------------------------------------------- KGC and turbulence
     @ti.kernel
     def prepare_gradients(self):
+        self._prepare_gradients()
+
+    @ti.func
+    def _prepare_gradients(self):
         """L_i (Eq. 17) and, with turbulence, the Reynolds stress R_i (Eq. 21-23)."""
         self.status[3] = 0.0
         for i in range(self.fluid.n):
@@ -358,8 +384,8 @@ class Solver:
             support = kernel_value(0.0, self.h) * self.fluid.mass[i] / self.fluid.rho[i]
             G = ti.Matrix.zero(float, DIM, DIM)   # sum V_j (v_j - v_i) (x) grad W
             ci = self.fluid_grid.cell_coords(xi)
-            for off in range(9):
-                begin, end = self.fluid_grid.cell_range(ci + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.fluid_grid.stencil):
+                begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(ci, off))
                 for j in range(begin, end):
                     x_ij = xi - self.fluid.x[j]
                     r = x_ij.norm()
@@ -370,8 +396,8 @@ class Solver:
                         G += V * (self.fluid.v[j] - vi).outer_product(gw)
                         support += V * kernel_value(r, self.h)
             wi = self.wall_grid.cell_coords(xi)
-            for off in range(9):
-                begin, end = self.wall_grid.cell_range(wi + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.wall_grid.stencil):
+                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wi, off))
                 for b in range(begin, end):
                     x_ib = xi - self.walls.x[b]
                     r = x_ib.norm()
@@ -398,6 +424,10 @@ class Solver:
     # ---------------------------------------------------------------- density (Eq. 5)
     @ti.kernel
     def update_density(self, dt: float, gx: float, gy: float, omega: float, alpha: float):
+        self._update_density(dt, gx, gy, omega, alpha)
+
+    @ti.func
+    def _update_density(self, dt: float, gx: float, gy: float, omega: float, alpha: float):
         for i in range(self.fluid.n):
             xi, vi, rhoi = self.fluid.x[i], self.fluid.v[i], self.fluid.rho[i]
             Li = self.correction(i)
@@ -406,8 +436,8 @@ class Solver:
                 gi = self.body_force(xi, ti.Vector.zero(float, DIM), gx, gy, omega, alpha)
             drho = 0.0
             ci = self.fluid_grid.cell_coords(xi)
-            for off in range(9):
-                begin, end = self.fluid_grid.cell_range(ci + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.fluid_grid.stencil):
+                begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(ci, off))
                 for j in range(begin, end):
                     x_ij = xi - self.fluid.x[j]
                     r2 = x_ij.norm_sqr()
@@ -422,8 +452,8 @@ class Solver:
                             drho += terms.density_diffusion(self.delta, self.h, self.c, mj / rhoj, rhoi, rhoj,
                                                             jump, x_ij, r2, grad_w)
             wi = self.wall_grid.cell_coords(xi)
-            for off in range(9):
-                begin, end = self.wall_grid.cell_range(wi + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.wall_grid.stencil):
+                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wi, off))
                 for b in range(begin, end):
                     x_ib = xi - self.walls.x[b]
                     r2 = x_ib.norm_sqr()
@@ -456,6 +486,10 @@ class Solver:
     # ---------------------------------------------------------------- momentum (Eq. 6)
     @ti.kernel
     def momentum(self, gx: float, gy: float, omega: float, alpha: float):
+        self._momentum(gx, gy, omega, alpha)
+
+    @ti.func
+    def _momentum(self, gx: float, gy: float, omega: float, alpha: float):
         for i in range(self.fluid.n):
             xi, vi, rhoi = self.fluid.x[i], self.fluid.v[i], self.fluid.rho[i]
             pi = self.pressure(rhoi)
@@ -465,8 +499,8 @@ class Solver:
                 Ri = self.fluid.R[i]
             acc = ti.Vector.zero(float, DIM)
             ci = self.fluid_grid.cell_coords(xi)
-            for off in range(9):
-                begin, end = self.fluid_grid.cell_range(ci + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.fluid_grid.stencil):
+                begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(ci, off))
                 for j in range(begin, end):
                     x_ij = xi - self.fluid.x[j]
                     r2 = x_ij.norm_sqr()
@@ -478,8 +512,8 @@ class Solver:
                         acc += self.pair_acceleration(x_ij, r2, vi - self.fluid.v[j], rhoi, pi, rhoj,
                                                       self.pressure(rhoj), self.fluid.mass[j], Li, Ri, Rj)
             wi = self.wall_grid.cell_coords(xi)
-            for off in range(9):
-                begin, end = self.wall_grid.cell_range(wi + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.wall_grid.stencil):
+                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wi, off))
                 for b in range(begin, end):
                     x_ib = xi - self.walls.x[b]
                     r2 = x_ib.norm_sqr()
@@ -510,14 +544,20 @@ class Solver:
     # ---------------------------------------------------------------- density correction
     @ti.kernel
     def shepard_density(self):
+        self._shepard_density(1)
+
+    @ti.func
+    def _shepard_density(self, run: ti.i32):
         """Eq. (10)-(11): rho_i = sum m_j W_ij / sum V_j W_ij, self included."""
         for i in range(self.fluid.n):
+            if not run:
+                continue
             xi = self.fluid.x[i]
             mass_sum = 0.0
             volume_sum = 0.0
             ci = self.fluid_grid.cell_coords(xi)
-            for off in range(9):
-                begin, end = self.fluid_grid.cell_range(ci + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.fluid_grid.stencil):
+                begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(ci, off))
                 for j in range(begin, end):
                     r = (xi - self.fluid.x[j]).norm()
                     if r < self.support:
@@ -525,8 +565,8 @@ class Solver:
                         mass_sum += self.fluid.mass[j] * w
                         volume_sum += self.fluid.mass[j] / self.fluid.rho[j] * w
             wi = self.wall_grid.cell_coords(xi)
-            for off in range(9):
-                begin, end = self.wall_grid.cell_range(wi + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.wall_grid.stencil):
+                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wi, off))
                 for b in range(begin, end):
                     r = (xi - self.walls.x[b]).norm()
                     if r < self.support and self.walls.faces(b, xi):
@@ -535,7 +575,30 @@ class Solver:
                         volume_sum += self.walls.mass[b] / self.walls.rho[b] * w
             self.fluid.rho_s[i] = mass_sum / volume_sum
         for i in range(self.fluid.n):
-            self.fluid.rho[i] = self.fluid.rho_s[i]
+            if run:
+                self.fluid.rho[i] = self.fluid.rho_s[i]
+
+    # ---------------------------------------------------------------- one step, one launch
+    @ti.kernel
+    def advance(self, dt: float, gx: float, gy: float, omega: float, alpha: float, shepard: ti.i32):
+        """The whole step of the module docstring in one kernel: each phase's loop is a
+        top-level loop, so they run in order, each in parallel (launch overhead once)."""
+        self._drift(dt)
+        self.fluid_grid._bin(self.fluid.x, self.fluid.n)
+        self.fluid._reorder(self.fluid_grid.order)
+        self._interpolate_repulsive(gx, gy, omega, alpha)
+        if ti.static(self.terms.ghost_layers):
+            self._interpolate_ghosts(gx, gy, omega, alpha)
+        if ti.static(self.terms.kgc or self.terms.turbulence):
+            self._prepare_gradients()
+        self._update_density(dt, gx, gy, omega, alpha)
+        self._interpolate_repulsive(gx, gy, omega, alpha)
+        if ti.static(self.terms.ghost_layers):
+            self._interpolate_ghosts(gx, gy, omega, alpha)
+        self._momentum(gx, gy, omega, alpha)
+        self._kick(dt)
+        if ti.static(self.terms.density_correction):
+            self._shepard_density(shepard)
 
     # ---------------------------------------------------------------- diagnostics
     @ti.kernel
@@ -548,8 +611,8 @@ class Solver:
             fi = a + b.dot(xi)
             g = ti.Vector.zero(float, DIM)
             ci = self.fluid_grid.cell_coords(xi)
-            for off in range(9):
-                begin, end = self.fluid_grid.cell_range(ci + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.fluid_grid.stencil):
+                begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(ci, off))
                 for j in range(begin, end):
                     x_ij = xi - self.fluid.x[j]
                     r = x_ij.norm()
@@ -557,8 +620,8 @@ class Solver:
                         V = self.fluid.mass[j] / self.fluid.rho[j]
                         g += V * (a + b.dot(self.fluid.x[j]) - fi) * x_ij / r * kernel_derivative(r, self.h)
             wi = self.wall_grid.cell_coords(xi)
-            for off in range(9):
-                begin, end = self.wall_grid.cell_range(wi + ti.Vector([off // 3 - 1, off % 3 - 1]))
+            for off in range(self.wall_grid.stencil):
+                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wi, off))
                 for k in range(begin, end):
                     x_ik = xi - self.walls.x[k]
                     r = x_ik.norm()
@@ -581,8 +644,8 @@ class Solver:
         x = ti.Vector([px, py])
         s = 0.0
         c = self.fluid_grid.cell_coords(x)
-        for off in range(9):
-            begin, end = self.fluid_grid.cell_range(c + ti.Vector([off // 3 - 1, off % 3 - 1]))
+        for off in range(self.fluid_grid.stencil):
+            begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(c, off))
             for j in range(begin, end):
                 r = (x - self.fluid.x[j]).norm()
                 if r < self.support:
