@@ -12,11 +12,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
 import subprocess
 import sys
 import tempfile
 import time
+
+import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
@@ -47,10 +48,23 @@ def rate(case, steps, arch):
     return sim.solver.fluid.n * steps / wall, sim
 
 
+def field_bytes(sim):
+    """Bytes held in Taichi fields by the particles (fluid, walls), per particle."""
+    import taichi as ti
+    total = 0
+    for owner in (sim.solver.fluid, sim.solver.walls):
+        for value in vars(owner).values():
+            if isinstance(value, (ti.Field, ti.MatrixField)):
+                n = int(np.prod(value.shape))
+                comps = value.n * value.m if isinstance(value, ti.MatrixField) else 1
+                total += n * comps * (8 if value.dtype in (ti.f64, ti.i64) else 4)
+    return total / (sim.solver.fluid.n + sim.solver.walls.n)
+
+
 def startup(case_name, cache_dir):
     code = ("import time; t0 = time.perf_counter(); import taichi_slosh as ts; c = ts.load_case(%r); "
             "sim = ts.Simulation(c); sim.step(); print(time.perf_counter() - t0)" % case_name)
-    env = dict(os.environ, TI_OFFLINE_CACHE_FILE_PATH=cache_dir)
+    env = dict(os.environ, TI_OFFLINE_CACHE_FILE_PATH=cache_dir) if cache_dir else None
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
     return float(out.stdout.strip().splitlines()[-1])
 
@@ -67,21 +81,19 @@ def main(argv=None):
 
     with tempfile.TemporaryDirectory() as cache:
         result["startup"]["cold_s"] = startup("pitch", cache)
-        result["startup"]["warm_s"] = startup("pitch", cache)
+    startup("pitch", None)                      # fill the default offline cache
+    result["startup"]["warm_s"] = startup("pitch", None)
     print(f"start-up to the first step (pitch): cold {result['startup']['cold_s']:.2f} s, "
           f"warm {result['startup']['warm_s']:.2f} s", flush=True)
 
     sizes = [20_000] if args.quick else [20_000, 80_000, 320_000]
     for n in sizes:
-        before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
         r, sim = rate(tank(n, moving=True), max(20, args.steps * 20_000 // n), args.arch)
-        after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-        total = sim.solver.fluid.n + sim.solver.walls.n
         row = {"particles": sim.solver.fluid.n, "virtual": sim.solver.walls.n, "particle_steps_per_s": r,
-               "rss_growth_bytes_per_particle": (after - before) * 1024 / total if after > before else None}
+               "field_bytes_per_particle": field_bytes(sim)}
         result["scaling"].append(row)
         print(f"N = {row['particles']:7d}: {r:.3g} particle-steps/s (improved, surge), "
-              f"memory growth {row['rss_growth_bytes_per_particle']} B/particle", flush=True)
+              f"{row['field_bytes_per_particle']:.0f} B of fields per particle", flush=True)
 
     n = 20_000
     variants = [
