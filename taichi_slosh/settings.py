@@ -104,7 +104,7 @@ class Features:
     density_correction_interval: int = 30  # steps between Shepard re-normalisations; 0: off
     kgc: bool = True                   # kernel gradient correction, Eq. (16)-(17)
     kgc_min_det: float = 0.2           # below this det(L^-1) (a splash), the plain gradient
-    kgc_min_support: float = 0.95      # pressure term: L_i only where sum_j V_j W_ij >= this
+    kgc_min_support: float = 0.95      # pressure, continuity: L_i only where sum_j V_j W_ij >= this
     turbulence: bool = True            # RANS eddy viscosity, Eq. (20)-(24)
     smagorinsky: float = 0.12          # C_s of Eq. (22)
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2

@@ -12,7 +12,7 @@ def hydrostatic_case(preset="improved", dx=0.015, t_end=0.8, **settings):
     return apply_overrides(case, preset=preset, settings=settings)
 
 
-def free_oscillation_case(dx=0.0075, t_end=1.45, amplitude=0.003):
+def free_oscillation_case(dx=0.005, t_end=2.7, amplitude=0.003):
     return Case(name="free_small", tank=Tank(0.3, 0.25),
                 fluid_blocks=[FluidBlock(height=0.12, wave_amplitude=amplitude)],
                 probes=[Probe("gauge", "wave_gauge", 0.075)],  # L/4: off the wall meniscus

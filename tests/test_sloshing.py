@@ -10,19 +10,23 @@ from helpers import free_oscillation_case, surge_case
 
 
 def fitted_period(t, eta, guess):
-    """Period of the best least-squares fit a cos(w t) + b sin(w t) + c, w scanned
-    within 30% of the guess: robust to the particle noise riding on the gauge."""
+    """Period of the best least-squares fit exp(-g t) (a cos(w t) + b sin(w t)) + c, with w
+    scanned within 30% of the guess and the decay rate g from 0 to 2/s: robust to the
+    particle noise riding on the gauge and to the wave's damping."""
     best = None
-    for w in np.linspace(0.7, 1.3, 1201) * 2 * np.pi / guess:
-        A = np.column_stack([np.cos(w * t), np.sin(w * t), np.ones_like(t)])
-        res = np.linalg.lstsq(A, eta, rcond=None)[1]
-        r = float(res[0]) if len(res) else np.inf
-        if best is None or r < best[0]:
-            best = (r, w)
+    for g in np.linspace(0.0, 2.0, 21):
+        decay = np.exp(-g * t)
+        for w in np.linspace(0.7, 1.3, 601) * 2 * np.pi / guess:
+            A = np.column_stack([decay * np.cos(w * t), decay * np.sin(w * t), np.ones_like(t)])
+            res = np.linalg.lstsq(A, eta, rcond=None)[1]
+            r = float(res[0]) if len(res) else np.inf
+            if best is None or r < best[0]:
+                best = (r, w)
     return 2 * np.pi / best[1]
 
 
 def test_first_mode_period_matches_linear_theory():
+    # 24 particles across the depth, four periods: +2.2% (16 across: +3.9%)
     case = free_oscillation_case()
     sim = ts.Simulation(case)
     sim.run()

@@ -8,7 +8,7 @@ time, one curve per preset, points labelled by particles across the depth).
 
 Problems:
   hydrostatic   still 0.3 m fill in a 0.6 x 0.4 m tank: |mean bottom pressure / rho g h - 1|
-  free_mode     first mode of a 0.3 m tank, 0.12 m fill: |period / linear theory - 1|
+  free_mode     first mode of a 0.3 m tank, 0.12 m fill, four periods: |period / linear theory - 1|
   surge_offres  1.73 m tank, 0.6 m fill, A = 2 mm at 0.7 omega_1 (linear regime): RMS gauge
                 error against the linear transient, relative to its peak
   surge_t13     the paper's 1.73 m tank at T = 1.3 s, A = 32 mm, 10 s: RMS gauge difference
@@ -37,13 +37,18 @@ RHO, G = 1000.0, 9.81
 
 
 def fitted_period(t, eta, guess):
+    """Period of the best least-squares fit exp(-g t) (a cos(w t) + b sin(w t)) + c, with w
+    scanned within 30% of the guess and the decay rate g from 0 to 2/s: robust to the
+    particle noise riding on the gauge and to the wave's damping."""
     best = None
-    for w in np.linspace(0.7, 1.3, 1201) * 2 * np.pi / guess:
-        A = np.column_stack([np.cos(w * t), np.sin(w * t), np.ones_like(t)])
-        res = np.linalg.lstsq(A, eta, rcond=None)[1]
-        r = float(res[0]) if len(res) else np.inf
-        if best is None or r < best[0]:
-            best = (r, w)
+    for g in np.linspace(0.0, 2.0, 21):
+        decay = np.exp(-g * t)
+        for w in np.linspace(0.7, 1.3, 601) * 2 * np.pi / guess:
+            A = np.column_stack([decay * np.cos(w * t), decay * np.sin(w * t), np.ones_like(t)])
+            res = np.linalg.lstsq(A, eta, rcond=None)[1]
+            r = float(res[0]) if len(res) else np.inf
+            if best is None or r < best[0]:
+                best = (r, w)
     return 2 * np.pi / best[1]
 
 
@@ -64,7 +69,7 @@ def free_mode(n_depth):
     L, h = 0.3, 0.12
     case = Case(name="free_mode", tank=Tank(L, 0.25), fluid_blocks=[FluidBlock(height=h, wave_amplitude=0.003)],
                 probes=[Probe("gauge", "wave_gauge", L / 4)],
-                numerics=Numerics(dx=h / n_depth, t_end=1.45, probe_interval=0.005, snapshot_interval=0.0))
+                numerics=Numerics(dx=h / n_depth, t_end=2.7, probe_interval=0.005, snapshot_interval=0.0))
     expected = 2 * math.pi / natural_frequency(L, h)
 
     def error(sim):

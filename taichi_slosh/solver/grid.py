@@ -71,10 +71,13 @@ class CellGrid:
                 self.start[k] = self.start[k - 1] + self.count[k - 1]
         for k in range(self.cells):
             self.count[k] = 0
+        # serial scatter: particles keep their relative order within a cell, so runs are
+        # bit-reproducible (a parallel scatter orders them by thread timing)
+        ti.loop_config(serialize=True)
         for i in range(n):
             k = self.cell_of[i]
-            slot = self.start[k] + ti.atomic_add(self.count[k], 1)
-            self.order[slot] = i
+            self.order[self.start[k] + self.count[k]] = i
+            self.count[k] += 1
 
     def bin_static(self, points: np.ndarray) -> np.ndarray:
         """Bin fixed points once (numpy); returns the order to lay them out in."""

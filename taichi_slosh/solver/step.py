@@ -430,7 +430,7 @@ class Solver:
     def _update_density(self, dt: float, gx: float, gy: float, omega: float, alpha: float):
         for i in range(self.fluid.n):
             xi, vi, rhoi = self.fluid.x[i], self.fluid.v[i], self.fluid.rho[i]
-            Li = self.correction(i)
+            Li = self.bulk_correction(i)
             gi = ti.Vector([gx, gy])
             if ti.static(self.terms.density_diffusion and self.terms.rotation):
                 gi = self.body_force(xi, ti.Vector.zero(float, DIM), gx, gy, omega, alpha)
@@ -473,10 +473,12 @@ class Solver:
         return L
 
     @ti.func
-    def pressure_correction(self, i):
-        """L_i for the pressure term only where the kernel support is complete: in the
-        symmetric form (6), L_i on a free-surface particle amplifies the p_i sum_j grad W
-        push and the column no longer rests on the bottom (measured: -3.7% bottom pressure)."""
+    def bulk_correction(self, i):
+        """L_i for the pressure term (6) and the continuity (5) only where the kernel support
+        is complete. On a free-surface particle L_i amplifies the p_i sum_j grad W push of the
+        symmetric form (the column no longer rests on the bottom: -3.7% bottom pressure), and
+        in the continuity it grows surface noise with resolution (first-mode gauge RMS 0.41
+        of the amplitude at 24 particles across, 0.26 without)."""
         L = ti.Matrix.identity(float, DIM)
         if ti.static(self.terms.kgc):
             if self.fluid.support_sum[i] >= self.kgc_min_support:
@@ -493,7 +495,7 @@ class Solver:
         for i in range(self.fluid.n):
             xi, vi, rhoi = self.fluid.x[i], self.fluid.v[i], self.fluid.rho[i]
             pi = self.pressure(rhoi)
-            Li = self.pressure_correction(i)
+            Li = self.bulk_correction(i)
             Ri = ti.Matrix.zero(float, DIM, DIM)
             if ti.static(self.terms.turbulence):
                 Ri = self.fluid.R[i]
