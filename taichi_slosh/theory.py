@@ -86,3 +86,19 @@ def wave_elevation(case: Case, x: float, t) -> np.ndarray | None:
         p = m.pitch
         return pitch_elevation(L, h, p.amplitude, p.period, p.phase, m.centre[1] - h, x, t, g)
     return None
+
+
+def fitted_period(t, eta, guess):
+    """Period of the best least-squares fit exp(-g t) (a cos(w t) + b sin(w t)) + c, with w
+    scanned within 30% of the guess and the decay rate g from 0 to 2/s: robust to the
+    particle noise riding on the gauge and to the wave's damping."""
+    best = None
+    for g in np.linspace(0.0, 2.0, 21):
+        decay = np.exp(-g * t)
+        for w in np.linspace(0.7, 1.3, 601) * 2 * np.pi / guess:
+            A = np.column_stack([decay * np.cos(w * t), decay * np.sin(w * t), np.ones_like(t)])
+            res = np.linalg.lstsq(A, eta, rcond=None)[1]
+            r = float(res[0]) if len(res) else np.inf
+            if best is None or r < best[0]:
+                best = (r, w)
+    return 2 * np.pi / best[1]

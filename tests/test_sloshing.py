@@ -5,24 +5,8 @@ import numpy as np
 import pytest
 
 import taichi_slosh as ts
-from taichi_slosh.theory import natural_frequency, wave_elevation
+from taichi_slosh.theory import fitted_period, natural_frequency, wave_elevation
 from helpers import free_oscillation_case, surge_case
-
-
-def fitted_period(t, eta, guess):
-    """Period of the best least-squares fit exp(-g t) (a cos(w t) + b sin(w t)) + c, with w
-    scanned within 30% of the guess and the decay rate g from 0 to 2/s: robust to the
-    particle noise riding on the gauge and to the wave's damping."""
-    best = None
-    for g in np.linspace(0.0, 2.0, 21):
-        decay = np.exp(-g * t)
-        for w in np.linspace(0.7, 1.3, 601) * 2 * np.pi / guess:
-            A = np.column_stack([decay * np.cos(w * t), decay * np.sin(w * t), np.ones_like(t)])
-            res = np.linalg.lstsq(A, eta, rcond=None)[1]
-            r = float(res[0]) if len(res) else np.inf
-            if best is None or r < best[0]:
-                best = (r, w)
-    return 2 * np.pi / best[1]
 
 
 def test_first_mode_period_matches_linear_theory():
@@ -71,3 +55,10 @@ def test_short_pitch_run_is_bounded_and_fills_probes():
         assert np.abs(sim.probe(name)[1]).max() > 0.1 * case.numerics.dx
     x = sim.positions()
     assert x[:, 0].min() > 0 and x[:, 0].max() < case.tank.length and x[:, 1].min() > 0
+
+
+def test_fitted_period_recovers_a_damped_noisy_wave():
+    t = np.arange(0.0, 2.7, 0.005)
+    rng = np.random.default_rng(0)
+    eta = 0.003 * np.exp(-0.4 * t) * np.cos(2 * np.pi * t / 0.69 + 0.3) + 2e-4 * rng.standard_normal(len(t))
+    assert fitted_period(t, eta, 0.6723) == pytest.approx(0.69, rel=2e-3)

@@ -31,25 +31,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 import taichi_slosh as ts  # noqa: E402
 from taichi_slosh.settings import (Case, FluidBlock, Harmonic, Motion, Numerics, Probe, Tank,  # noqa: E402
                                    apply_overrides)
-from taichi_slosh.theory import natural_frequency, wave_elevation  # noqa: E402
+from taichi_slosh.theory import fitted_period, natural_frequency, wave_elevation  # noqa: E402
 
 RHO, G = 1000.0, 9.81
-
-
-def fitted_period(t, eta, guess):
-    """Period of the best least-squares fit exp(-g t) (a cos(w t) + b sin(w t)) + c, with w
-    scanned within 30% of the guess and the decay rate g from 0 to 2/s: robust to the
-    particle noise riding on the gauge and to the wave's damping."""
-    best = None
-    for g in np.linspace(0.0, 2.0, 21):
-        decay = np.exp(-g * t)
-        for w in np.linspace(0.7, 1.3, 601) * 2 * np.pi / guess:
-            A = np.column_stack([decay * np.cos(w * t), decay * np.sin(w * t), np.ones_like(t)])
-            res = np.linalg.lstsq(A, eta, rcond=None)[1]
-            r = float(res[0]) if len(res) else np.inf
-            if best is None or r < best[0]:
-                best = (r, w)
-    return 2 * np.pi / best[1]
 
 
 # ---------------------------------------------------------------------------- problems
