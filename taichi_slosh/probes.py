@@ -13,7 +13,7 @@ import taichi as ti
 
 from .settings import Case
 from .solver.kernel import kernel_value
-from .solver.step import Solver
+from .solver.step import Solver, real_array
 
 WAVE_GAUGE, PRESSURE = 0, 1
 
@@ -33,7 +33,7 @@ class ProbeSet:
         self.value = ti.field(float, self.n)
         self.colour = ti.field(float, (self.n, self.samples))
         self.kind.from_numpy(np.array([WAVE_GAUGE if k == "wave_gauge" else PRESSURE for k in self.kinds], np.int32))
-        self.point.from_numpy(np.array([[p.x, p.y] for p in case.probes], float))
+        self.point.from_numpy(real_array([[p.x, p.y] for p in case.probes]))
 
     @ti.func
     def fluid_sums(self, x):

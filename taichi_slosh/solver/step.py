@@ -35,6 +35,11 @@ STATUS_TEXT = {LEFT_TANK: "particle left the tank", CROSSED_BAFFLE: "particle pa
                NON_FINITE: "non-finite velocity or density"}
 
 
+def real_array(a):
+    """a in Taichi's default float type (f32 fields take f32 arrays without a warning)."""
+    return np.asarray(a, dtype=np.float32 if ti.lang.impl.get_runtime().default_fp == ti.f32 else np.float64)
+
+
 @dataclass(frozen=True)
 class TermSet:
     """Which terms a case needs: decided here, once, from its settings. Everything off is
@@ -140,12 +145,12 @@ class VirtualParticles:
         self.v = ti.Vector.field(DIM, float, m)
         self.p = ti.field(float, m)
         self.wet = ti.field(float, m)   # Shepard sum of a repulsive particle's fluid neighbours
-        self.x.from_numpy(layout.position[order])
-        self.normal.from_numpy(layout.normal[order])
-        self.depth.from_numpy(layout.depth[order])
-        self.reach.from_numpy(layout.reach[order])
+        self.x.from_numpy(real_array(layout.position[order]))
+        self.normal.from_numpy(real_array(layout.normal[order]))
+        self.depth.from_numpy(real_array(layout.depth[order]))
+        self.reach.from_numpy(real_array(layout.reach[order]))
         self.kind.from_numpy(layout.kind[order].astype(np.int32))
-        self.mass.from_numpy(layout.mass[order])
+        self.mass.from_numpy(real_array(layout.mass[order]))
 
     @ti.func
     def faces(self, b, x):
@@ -190,9 +195,9 @@ class Solver:
         self.status = ti.field(float, 6)
 
         rho = self.rho0 * (1.0 + case.fluid.gravity * (fluid.surface - fluid.position[:, 1]) / self.c2)
-        self.fluid.x.from_numpy(fluid.position)
-        self.fluid.rho.from_numpy(rho)
-        self.fluid.mass.from_numpy(fluid.mass)
+        self.fluid.x.from_numpy(real_array(fluid.position))
+        self.fluid.rho.from_numpy(real_array(rho))
+        self.fluid.mass.from_numpy(real_array(fluid.mass))
         self.fluid.pid.from_numpy(np.arange(self.fluid.n, dtype=np.int32))
         self.walls.rho.fill(self.rho0)
 
