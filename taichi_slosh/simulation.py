@@ -70,13 +70,9 @@ class Simulation:
         self.listeners: list[Callable] = []   # called as f(sim, event) for "probe"/"snapshot"
         self._next_probe = 0.0
         self._next_snapshot = 0.0
-        self.compile_time = 0.0
         self.wall_time = 0.0
-        self.energy_start = None
         self._evaluate()                       # rates at t = 0 (compiles the kernels)
         self.setup_time = time.perf_counter() - t0
-        self.compile_time = self.setup_time
-        self.energy_start = self.energy()
 
     # ------------------------------------------------------------------ stepping
     def _kinematics(self):

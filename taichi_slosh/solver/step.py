@@ -220,10 +220,6 @@ class Solver:
             self.status[5] = float(i)
 
     # ---------------------------------------------------------------- integration
-    @ti.kernel
-    def drift(self, dt: float):
-        self._drift(dt)
-
     @ti.func
     def _drift(self, dt: float):
         L, H = ti.static(self.tank)
@@ -243,10 +239,6 @@ class Solver:
                         swapped = (old[0] <= left and new[0] >= right) or (old[0] >= right and new[0] <= left)
                         if inside or swapped:
                             self.flag(CROSSED_BAFFLE, i)
-
-    @ti.kernel
-    def kick(self, dt: float):
-        self._kick(dt)
 
     @ti.func
     def _kick(self, dt: float):
@@ -427,10 +419,6 @@ class Solver:
                 self.fluid.R[i] = terms.reynolds_stress(S, nu_t, self.ci, self.h)
 
     # ---------------------------------------------------------------- density (Eq. 5)
-    @ti.kernel
-    def update_density(self, dt: float, gx: float, gy: float, omega: float, alpha: float):
-        self._update_density(dt, gx, gy, omega, alpha)
-
     @ti.func
     def _update_density(self, dt: float, gx: float, gy: float, omega: float, alpha: float):
         for i in range(self.fluid.n):
@@ -491,10 +479,6 @@ class Solver:
         return L
 
     # ---------------------------------------------------------------- momentum (Eq. 6)
-    @ti.kernel
-    def momentum(self, gx: float, gy: float, omega: float, alpha: float):
-        self._momentum(gx, gy, omega, alpha)
-
     @ti.func
     def _momentum(self, gx: float, gy: float, omega: float, alpha: float):
         for i in range(self.fluid.n):
@@ -644,17 +628,3 @@ class Solver:
         for i in range(self.fluid.n):
             e += 0.5 * self.fluid.mass[i] * self.fluid.v[i].norm_sqr()
         return e
-
-    @ti.kernel
-    def shepard_colour(self, px: float, py: float) -> float:
-        """sum_j V_j W(x - x_j) over fluid particles: 1 inside the fluid, 0.5 on its surface."""
-        x = ti.Vector([px, py])
-        s = 0.0
-        c = self.fluid_grid.cell_coords(x)
-        for off in range(self.fluid_grid.stencil):
-            begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(c, off))
-            for j in range(begin, end):
-                r = (x - self.fluid.x[j]).norm()
-                if r < self.support:
-                    s += self.fluid.mass[j] / self.fluid.rho[j] * kernel_value(r, self.h)
-        return s
