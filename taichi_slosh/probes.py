@@ -40,8 +40,8 @@ class ProbeSet:
         s = self.solver
         colour, pressure = 0.0, 0.0
         c = s.fluid_grid.cell_coords(x)
-        for off in range(s.fluid_grid.stencil):
-            begin, end = s.fluid_grid.cell_range(s.fluid_grid.stencil_cell(c, off))
+        for off in range(s.fluid_grid.columns):
+            begin, end = s.fluid_grid.column_range(c, off)
             for j in range(begin, end):
                 r = (x - s.fluid.x[j]).norm()
                 if r < s.support:
@@ -66,8 +66,8 @@ class ProbeSet:
                 colour, pressure = self.fluid_sums(x)
                 weight = colour
                 c = s.wall_grid.cell_coords(x)
-                for off in range(s.wall_grid.stencil):
-                    begin, end = s.wall_grid.cell_range(s.wall_grid.stencil_cell(c, off))
+                for off in range(s.wall_grid.columns):
+                    begin, end = s.wall_grid.column_range(c, off)
                     for b in range(begin, end):
                         r = (x - s.walls.x[b]).norm()
                         # the point may lie on the face itself: allow a hair behind it

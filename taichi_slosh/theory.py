@@ -88,17 +88,35 @@ def wave_elevation(case: Case, x: float, t) -> np.ndarray | None:
     return None
 
 
-def fitted_period(t, eta, guess):
-    """Period of the best least-squares fit exp(-g t) (a cos(w t) + b sin(w t)) + c, with w
-    scanned within 30% of the guess and the decay rate g from 0 to 2/s: robust to the
-    particle noise riding on the gauge and to the wave's damping."""
-    best = None
-    for g in np.linspace(0.0, 2.0, 21):
+def fitted_wave(t, eta, guess):
+    """(period, decay rate) of the best least-squares fit exp(-g t) (a cos(w t) + b sin(w t)) + c,
+    with w scanned within 30% of the guess and g from -1/s (a growing wave) to 2/s, then refined
+    around the best pair: robust to the particle noise riding on the gauge and to the wave's
+    damping."""
+    t = np.asarray(t, float)
+    eta = np.asarray(eta, float)
+
+    def residual(g, w):
         decay = np.exp(-g * t)
-        for w in np.linspace(0.7, 1.3, 601) * 2 * np.pi / guess:
-            A = np.column_stack([decay * np.cos(w * t), decay * np.sin(w * t), np.ones_like(t)])
-            res = np.linalg.lstsq(A, eta, rcond=None)[1]
-            r = float(res[0]) if len(res) else np.inf
-            if best is None or r < best[0]:
-                best = (r, w)
-    return 2 * np.pi / best[1]
+        A = np.column_stack([decay * np.cos(w * t), decay * np.sin(w * t), np.ones_like(t)])
+        res = np.linalg.lstsq(A, eta, rcond=None)[1]
+        return float(res[0]) if len(res) else np.inf
+
+    w0 = 2 * np.pi / guess
+    best = min((residual(g, w), g, w) for g in np.linspace(-1.0, 2.0, 31)
+               for w in np.linspace(0.7, 1.3, 601) * w0)
+    _, g, w = best
+    best = min((residual(gg, w), gg, w) for gg in np.linspace(g - 0.1, g + 0.1, 41))
+    return 2 * np.pi / best[2], best[1]
+
+
+def fitted_period(t, eta, guess):
+    """Period of the damped-sinusoid fit of `fitted_wave`."""
+    return fitted_wave(t, eta, guess)[0]
+
+
+def numerical_viscosity(decay_rate, L, mode=1):
+    """Effective viscosity of a standing wave whose amplitude decays as exp(-decay_rate t):
+    energy decays as exp(-4 nu k^2 t) (VALIDATION.md 3), so nu = decay_rate / (2 k^2)."""
+    k = mode * math.pi / L
+    return decay_rate / (2 * k * k)

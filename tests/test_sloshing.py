@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import taichi_slosh as ts
-from taichi_slosh.theory import fitted_period, natural_frequency, wave_elevation
+from taichi_slosh.theory import fitted_period, fitted_wave, natural_frequency, numerical_viscosity, wave_elevation
 from helpers import free_oscillation_case, surge_case
 
 
@@ -62,3 +62,13 @@ def test_fitted_period_recovers_a_damped_noisy_wave():
     rng = np.random.default_rng(0)
     eta = 0.003 * np.exp(-0.4 * t) * np.cos(2 * np.pi * t / 0.69 + 0.3) + 2e-4 * rng.standard_normal(len(t))
     assert fitted_period(t, eta, 0.6723) == pytest.approx(0.69, rel=2e-3)
+
+
+def test_fitted_wave_recovers_the_decay_rate_and_its_viscosity():
+    t = np.arange(0.0, 2.7, 0.005)
+    rng = np.random.default_rng(1)
+    eta = 0.003 * np.exp(-0.37 * t) * np.cos(2 * np.pi * t / 0.69) + 2e-4 * rng.standard_normal(len(t))
+    period, decay = fitted_wave(t, eta, 0.6723)
+    assert decay == pytest.approx(0.37, abs=0.02)
+    # amplitude exp(-2 nu k^2 t) for k = pi / L
+    assert numerical_viscosity(2 * 1e-3 * (np.pi / 0.3) ** 2, 0.3) == pytest.approx(1e-3, rel=1e-12)

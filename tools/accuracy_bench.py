@@ -13,6 +13,12 @@ Problems:
                 error against the linear transient, relative to its peak
   surge_t13     the paper's 1.73 m tank at T = 1.3 s, A = 32 mm, 10 s: RMS gauge difference
                 from linear theory relative to its peak (not a linear regime: a comparison)
+  wave_decay    from the free_mode runs: the effective viscosity nu_num = decay / (2 k^2) of
+                the first mode (VALIDATION.md 3), in m^2/s; lower is better
+
+Rows are merged into OUT/accuracy.json as they finish (a run of the same problem, preset and
+resolution replaces the old row), so sweeps can be split over several invocations and an
+interrupted sweep keeps what it measured. OUT/accuracy.md is the table for the results page.
 """
 from __future__ import annotations
 
@@ -31,7 +37,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 import taichi_slosh as ts  # noqa: E402
 from taichi_slosh.settings import (Case, FluidBlock, Harmonic, Motion, Numerics, Probe, Tank,  # noqa: E402
                                    apply_overrides)
-from taichi_slosh.theory import fitted_period, natural_frequency, wave_elevation  # noqa: E402
+from taichi_slosh.theory import fitted_wave, natural_frequency, numerical_viscosity, wave_elevation  # noqa: E402
 
 RHO, G = 1000.0, 9.81
 
@@ -45,7 +51,7 @@ def hydrostatic(n_depth):
 
     def error(sim):
         t, p = sim.probe("bottom")
-        return abs(np.mean(p[t >= 0.5]) / (RHO * G * h) - 1)
+        return {"error": abs(np.mean(p[t >= 0.5]) / (RHO * G * h) - 1)}
     return case, error
 
 
@@ -58,7 +64,8 @@ def free_mode(n_depth):
 
     def error(sim):
         t, eta = sim.probe("gauge")
-        return abs(fitted_period(t, eta, expected) / expected - 1)
+        period, decay = fitted_wave(t, eta, expected)
+        return {"error": abs(period / expected - 1), "nu_num": numerical_viscosity(decay, L)}
     return case, error
 
 
@@ -72,7 +79,7 @@ def _surge(name, n_depth, amplitude, period, t_end):
     def error(sim):
         t, eta = sim.probe("gauge")
         ref = wave_elevation(case, 0.05, t)
-        return float(np.sqrt(np.mean((eta - ref) ** 2)) / np.abs(ref).max())
+        return {"error": float(np.sqrt(np.mean((eta - ref) ** 2)) / np.abs(ref).max())}
     return case, error
 
 
@@ -86,13 +93,13 @@ def surge_t13(n_depth):
 
 
 PROBLEMS = {"hydrostatic": hydrostatic, "free_mode": free_mode, "surge_offres": surge_offres, "surge_t13": surge_t13}
-FULL = {"hydrostatic": [10, 20, 40, 80], "free_mode": [10, 16, 24, 32, 48],
+FULL = {"hydrostatic": [10, 20, 40, 80], "free_mode": [10, 16, 24, 40],
         "surge_offres": [10, 15, 20, 30], "surge_t13": [10, 15, 20, 30]}
 QUICK = {"hydrostatic": [10, 15, 20, 30], "free_mode": [10, 13, 16, 20],
          "surge_offres": [8, 10, 12, 15], "surge_t13": [10]}
 
 
-def run_one(problem, n_depth, preset, overrides):
+def run_one(problem, n_depth, preset, overrides, series_dir=None):
     case, error = PROBLEMS[problem](n_depth)
     case = apply_overrides(case, preset=preset, settings=overrides)
     t0 = time.perf_counter()
@@ -101,26 +108,55 @@ def run_one(problem, n_depth, preset, overrides):
     status = "ok"
     try:
         sim.run()
-        err = error(sim)
+        metrics = error(sim)
     except ts.SimulationUnstable as e:
-        status, err = f"unstable: {e}", float("nan")
+        status, metrics = f"unstable: {e}", {"error": float("nan")}
     st = sim.stats()
+    label = preset + "".join(f",{k}={v}" for k, v in overrides.items())
+    if series_dir and sim.probes is not None:
+        os.makedirs(series_dir, exist_ok=True)
+        np.savez_compressed(os.path.join(series_dir, f"{problem}_{label.replace(',', '_')}_n{n_depth}.npz"),
+                            **{f"{k}_{q}": v for k in sim.series for q, v in zip(("t", "value"), sim.probe(k))})
     return {
-        "problem": problem, "preset": preset + "".join(f",{k}={v}" for k, v in overrides.items()),
+        "problem": problem, "preset": label,
         "n_depth": n_depth, "dx": case.numerics.dx, "particles": st["fluid_particles"],
         "virtual_particles": st["virtual_particles"], "steps": st["steps"],
         "wall_time_s": st["wall_time_s"], "compile_time_s": compile_time,
-        "particle_steps_per_s": st["particle_steps_per_s"], "error": err, "status": status,
-        "compiled_terms": " ".join(st["compiled_terms"]),
+        "particle_steps_per_s": st["particle_steps_per_s"], "error": metrics["error"], "status": status,
+        "compiled_terms": " ".join(st["compiled_terms"]), **{k: v for k, v in metrics.items() if k != "error"},
     }
 
 
+def derived_rows(row):
+    """Rows of the problems measured from another problem's runs (wave_decay from free_mode)."""
+    if row["problem"] == "free_mode":
+        return [dict(row, problem="wave_decay", error=row.get("nu_num", float("nan")))]
+    return []
+
+
+METRIC = {"hydrostatic": "|p_bottom / rho g h - 1|", "free_mode": "|T / T_linear - 1|",
+          "surge_offres": "RMS gauge error / peak", "surge_t13": "RMS difference from linear / peak",
+          "wave_decay": "nu_num (m^2/s)"}
+
+
 def convergence_order(rows):
+    """p in error ~ dx^p, a least-squares fit over the stable runs (nan below three)."""
     ok = [r for r in rows if r["status"] == "ok" and r["error"] > 0]
     if len(ok) < 3:
         return float("nan")
     slope = np.polyfit(np.log([r["dx"] for r in ok]), np.log([r["error"] for r in ok]), 1)[0]
     return float(slope)
+
+
+def pareto_front(rows):
+    """The runs no other run beats on both wall time and error, cheapest first."""
+    front, best = [], float("inf")
+    for r in sorted((r for r in rows if r["status"] == "ok" and np.isfinite(r["error"])),
+                    key=lambda r: (r["wall_time_s"], r["error"])):
+        if r["error"] < best:
+            front.append(r)
+            best = r["error"]
+    return front
 
 
 def plot(rows, problem, path):
@@ -132,18 +168,114 @@ def plot(rows, problem, path):
         pr = sorted((r for r in rows if r["preset"] == preset and r["status"] == "ok"), key=lambda r: r["wall_time_s"])
         if not pr:
             continue
-        ax.loglog([r["wall_time_s"] for r in pr], [max(r["error"], 1e-6) for r in pr], "o-", label=preset)
+        ax.loglog([r["wall_time_s"] for r in pr], [max(r["error"], 1e-9) for r in pr], "o-", label=preset)
         for r in pr:
-            ax.annotate(str(r["n_depth"]), (r["wall_time_s"], max(r["error"], 1e-6)), fontsize=7,
+            ax.annotate(str(r["n_depth"]), (r["wall_time_s"], max(r["error"], 1e-9)), fontsize=7,
                         textcoords="offset points", xytext=(3, 3))
+    front = pareto_front(rows)
+    if front:
+        ax.step([r["wall_time_s"] for r in front], [max(r["error"], 1e-9) for r in front], "k:", where="post",
+                lw=0.8, label="Pareto front")
     ax.set_xlabel("wall time (s, excluding compilation)")
-    ax.set_ylabel("error")
-    ax.set_title(f"{problem}: error against run time (labels: particles across the depth)")
+    ax.set_ylabel(METRIC.get(problem, "error"))
+    ax.set_title(f"{problem}: error against run time (labels: particles across the depth)", fontsize=9)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def plot_histories(rows, problem, out):
+    """Gauge histories of each preset at the finest resolution run, with linear theory."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    pr = [r for r in rows if r["problem"] == problem and r["status"] == "ok"]
+    if not pr:
+        return
+    n = max(r["n_depth"] for r in pr)
+    case = PROBLEMS[problem](n)[0]
+    gauge = case.probes[0]
+    fig, ax = plt.subplots(figsize=(9, 3.6))
+    t_ref = None
+    for r in sorted((r for r in pr if r["n_depth"] == n), key=lambda r: r["preset"]):
+        path = os.path.join(out, "series", f"{problem}_{r['preset'].replace(',', '_')}_n{n}.npz")
+        if not os.path.exists(path):
+            continue
+        d = np.load(path)
+        t_ref = d[f"{gauge.name}_t"]
+        ax.plot(t_ref, 1000 * d[f"{gauge.name}_value"], lw=0.9, label=f"{r['preset']} ({r['error']:.3g})")
+    if t_ref is None:
+        plt.close(fig)
+        return
+    ax.plot(t_ref, 1000 * wave_elevation(case, gauge.x, t_ref), "k--", lw=0.9, label="linear theory")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel(f"elevation at x = {gauge.x:.3g} m (mm)")
+    ax.set_title(f"{problem}, {n} particles across the depth (legend: {METRIC[problem]})", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, f"{problem}_history.png"), dpi=110)
+    plt.close(fig)
+
+
+def summary(rows):
+    """Markdown: per problem, a table of error and wall time per preset and resolution, the
+    convergence order per preset and the Pareto front."""
+    out = []
+    for problem in [p for p in list(PROBLEMS) + ["wave_decay"] if any(r["problem"] == p for r in rows)]:
+        pr = [r for r in rows if r["problem"] == problem]
+        ns = sorted({r["n_depth"] for r in pr})
+        presets = sorted({r["preset"] for r in pr})
+        out += [f"### {problem}: {METRIC.get(problem, 'error')}", "",
+                "| preset | " + " | ".join(f"n = {n}" for n in ns) + " | order p (error ~ dx^p) |",
+                "|---" * (len(ns) + 2) + "|"]
+        for preset in presets:
+            cells = []
+            for n in ns:
+                r = next((r for r in pr if r["preset"] == preset and r["n_depth"] == n), None)
+                if r is None:
+                    cells.append("")
+                elif r["status"] != "ok":
+                    cells.append("unstable")
+                else:
+                    cells.append(f"{r['error']:.3g} ({r['wall_time_s']:.0f} s)")
+            order = convergence_order([r for r in pr if r["preset"] == preset])
+            out.append(f"| {preset} | " + " | ".join(cells) + f" | {order:.2f} |")
+        front = pareto_front(pr)
+        out += ["", "Pareto front (cheapest first): " + ", ".join(
+            f"{r['preset']} n = {r['n_depth']} ({r['error']:.3g} in {r['wall_time_s']:.0f} s)" for r in front), ""]
+    return "\n".join(out)
+
+
+def load_rows(path):
+    if os.path.exists(path):
+        with open(path) as f:
+            return json.load(f)["rows"]
+    return []
+
+
+def save(rows, out):
+    keys = ["problem", "preset"]
+    rows.sort(key=lambda r: (list(PROBLEMS).index(r["problem"]) if r["problem"] in PROBLEMS else 99,
+                             r["preset"], r["n_depth"]))
+    orders = {f"{pb}/{pr}": convergence_order([r for r in rows if r["problem"] == pb and r["preset"] == pr])
+              for pb, pr in sorted({tuple(r[k] for k in keys) for r in rows})}
+    with open(os.path.join(out, "accuracy.json"), "w") as f:
+        json.dump({"rows": rows, "convergence_order": orders}, f, indent=1)
+    fields = sorted({k for r in rows for k in r}, key=lambda k: list(rows[0]).index(k) if k in rows[0] else 99)
+    with open(os.path.join(out, "accuracy.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(out, "accuracy.md"), "w") as f:
+        f.write(summary(rows) + "\n")
+    for problem in {r["problem"] for r in rows}:
+        plot([r for r in rows if r["problem"] == problem], problem, os.path.join(out, f"{problem}.png"))
+        if problem in ("free_mode", "surge_offres", "surge_t13"):
+            plot_histories(rows, problem, out)
+    return orders
 
 
 def main(argv=None):
@@ -162,26 +294,21 @@ def main(argv=None):
         preset, *kv = spec.split(",")
         variants.append((preset, {k: ts.settings.parse_value(v) for k, v in (x.split("=") for x in kv)}))
     sweep = QUICK if args.quick else FULL
-    rows = []
+    rows = load_rows(os.path.join(args.out, "accuracy.json"))
     for problem in args.problems:
         for preset, overrides in variants:
             for n in args.resolutions or sweep[problem]:
-                r = run_one(problem, n, preset, overrides)
-                rows.append(r)
+                r = run_one(problem, n, preset, overrides, os.path.join(args.out, "series"))
+                new = [r] + derived_rows(r)
+                rows = [o for o in rows if (o["problem"], o["preset"], o["n_depth"]) not in
+                        {(x["problem"], x["preset"], x["n_depth"]) for x in new}] + new
+                save(rows, args.out)
+                extra = f" nu_num={r['nu_num']:.3g}" if "nu_num" in r else ""
                 print(f"{problem:13s} {r['preset']:28s} n={n:3d} N={r['particles']:6d} steps={r['steps']:6d} "
                       f"wall={r['wall_time_s']:7.1f}s compile={r['compile_time_s']:5.1f}s "
-                      f"{r['particle_steps_per_s']:.3g} p-steps/s error={r['error']:.4g} {r['status'][:60]}", flush=True)
-        prows = [r for r in rows if r["problem"] == problem]
-        plot(prows, problem, os.path.join(args.out, f"{problem}.png"))
-    orders = {f"{pb}/{pr}": convergence_order([r for r in rows if r["problem"] == pb and r["preset"] == pr])
-              for pb in args.problems for pr in {r["preset"] for r in rows}}
-    with open(os.path.join(args.out, "accuracy.json"), "w") as f:
-        json.dump({"rows": rows, "convergence_order": orders}, f, indent=1)
-    with open(os.path.join(args.out, "accuracy.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    for k, v in orders.items():
+                      f"{r['particle_steps_per_s']:.3g} p-steps/s error={r['error']:.4g}{extra} {r['status'][:60]}",
+                      flush=True)
+    for k, v in save(rows, args.out).items():
         print(f"convergence order (error ~ dx^p) {k}: p = {v:.2f}")
 
 

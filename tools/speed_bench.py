@@ -107,6 +107,7 @@ def main(argv=None):
         ("delta, surge", tank(n, True, preset="delta")),
         ("traditional, surge", tank(n, True, preset="traditional")),
         ("traditional, still, no probes", tank(n, False, preset="traditional", probes=False)),
+        ("improved, surge, probes, f32", tank(n, True, precision="f32")),  # last: f32 re-initialises Taichi
     ]
     for label, case in variants:
         r, sim = rate(case, args.steps, args.arch)

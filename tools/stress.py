@@ -5,8 +5,10 @@
 
 A run survives when it raises no instability (no NaN, no particle out of the tank or
 through a baffle), keeps every density within 10% of rho0 and keeps its kinetic energy
-below the potential energy of lifting the whole fill by the tank height (bounded energy).
-Writes docs/bench/stress.json and prints the envelope per preset.
+below the potential energy of lifting the whole fill by the tank height (bounded energy);
+see taichi_slosh/stability.py. Within a scenario the values go from mild to harsh, and after
+the first failure the harsher values are not run. Writes OUT/stress.json and OUT/stress.md
+and prints the envelope per preset.
 """
 from __future__ import annotations
 
@@ -16,74 +18,75 @@ import math
 import os
 import sys
 
-import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
 import taichi_slosh as ts  # noqa: E402
-from taichi_slosh.settings import apply_overrides  # noqa: E402
+from taichi_slosh.settings import Case, FluidBlock, Numerics, Probe, Tank, apply_overrides  # noqa: E402
+from taichi_slosh.stability import survives  # noqa: E402
 from taichi_slosh.theory import natural_frequency  # noqa: E402
-
-
-def survives(case, check_every=0.1):
-    """(survived, reason, stats) of running `case` to its t_end."""
-    try:
-        sim = ts.Simulation(case)
-    except ts.CaseError as e:
-        return False, f"rejected: {e}", {}
-    g = case.fluid.gravity
-    mass = sim.masses().sum()
-    energy_bound = mass * g * case.tank.height
-    rho0 = case.fluid.density
-    v0 = np.sum(sim.masses() / sim.densities())
-    t = 0.0
-    while t < case.numerics.t_end - 1e-12:
-        t = min(t + check_every, case.numerics.t_end)
-        try:
-            sim.advance_to(t)
-        except ts.SimulationUnstable as e:
-            return False, str(e), sim.stats()
-        rho = sim.densities()
-        if np.abs(rho / rho0 - 1).max() > 0.1:
-            return False, f"density {rho.min():.1f}..{rho.max():.1f} kg/m^3 at t = {sim.t:.3g} s", sim.stats()
-        if sim.solver.kinetic_energy() > energy_bound:
-            return False, f"kinetic energy above m g H at t = {sim.t:.3g} s", sim.stats()
-    st = sim.stats()
-    st["volume_drift"] = float(np.sum(sim.masses() / sim.densities()) / v0 - 1)
-    st["mean_density_drift"] = float(sim.densities().mean() / rho0 - 1)
-    return True, "ok", st
 
 
 def scenario_cases(quick):
     """(scenario, parameter, case) to try, mildest first within each scenario."""
     out = []
-    # resonance: surge at the first natural period
     surge = ts.load_case("surge")
+    # resonance: surge at the first natural period
     T1 = 2 * math.pi / natural_frequency(1.73, 0.6)
     for periods in ([3] if quick else [5, 20]):
-        c = apply_overrides(surge, settings={"numerics.dx": 0.04 if quick else 0.02,
-                                             "numerics.t_end": periods * T1})
+        c = apply_overrides(surge, settings={"numerics.dx": 0.04, "numerics.t_end": periods * T1})
         c.motion.surge.period = T1
         out.append(("resonance_surge_periods", periods, c))
-    # pitch amplitude
-    for deg in ([6, 10, 15] if quick else [6, 8, 10, 12, 15, 20]):
-        c = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.005, "numerics.t_end": 1.5 if quick else 3.0})
+    # pitch amplitude (the bore hits the far wall at about 1.4 s)
+    for deg in ([6, 10, 15] if quick else [6, 10, 15, 20, 25, 30]):
+        c = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.005, "numerics.t_end": 1.5 if quick else 2.0})
         c.motion.pitch.amplitude = math.radians(deg)
         out.append(("pitch_amplitude_deg", deg, c))
-    # few particles across the shallow pitch fill
-    for n in ([6, 8] if quick else [6, 8, 10, 12]):
-        c = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.03 / n, "numerics.t_end": 1.5 if quick else 3.0})
+    # few particles across the shallow pitch fill (fewest last: harshest)
+    for n in [10, 8, 6]:  # fewer than 6 are refused by validate()
+        c = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.03 / n, "numerics.t_end": 1.5 if quick else 2.0})
         out.append(("pitch_particles_across", n, c))
-    # time-step factor
-    for cfl in ([0.25, 0.4, 0.6, 0.9] if quick else [0.25, 0.3, 0.4, 0.5, 0.6, 0.75, 0.9]):
+    # time-step factor (CFL and force limits together)
+    for cfl in ([0.25, 0.6, 0.9] if quick else [0.25, 0.6, 0.9, 1.2, 1.5, 2.0, 3.0]):
         c = apply_overrides(surge, settings={"numerics.dx": 0.04, "numerics.t_end": 2.0,
                                              "numerics.cfl": cfl, "numerics.force_factor": cfl})
         out.append(("cfl", cfl, c))
+    # long runs: free first-mode sloshing of a 0.3 m tank (T1 = 0.67 s) for many periods, for
+    # drift in volume, mean density and energy
+    L, h = 0.3, 0.12
+    T_free = 2 * math.pi / natural_frequency(L, h)
+    for periods in ([20] if quick else [100, 300]):
+        c = Case(name="long_run", tank=Tank(L, 0.25), fluid_blocks=[FluidBlock(height=h, wave_amplitude=0.006)],
+                 probes=[Probe("gauge", "wave_gauge", L / 4)],
+                 numerics=Numerics(dx=h / 8, t_end=periods * T_free, snapshot_interval=0.0))
+        out.append(("long_run_periods", periods, c))
     # precision (last: f32 re-initialises Taichi, and the next f64 run re-initialises it back)
     for prec in ["f64", "f32"]:
         c = apply_overrides(surge, settings={"numerics.dx": 0.04, "numerics.t_end": 3.0, "numerics.precision": prec})
         out.append(("precision", prec, c))
     return out
+
+
+def markdown(envelope, rows):
+    scenarios = sorted({r["scenario"] for r in rows})
+    out = ["| scenario | " + " | ".join(envelope) + " |", "|---" * (len(envelope) + 1) + "|"]
+    for sc in scenarios:
+        cells = []
+        for preset, env in envelope.items():
+            v = env.get(sc, {"survived": [], "failed": []})
+            cell = "survived " + (", ".join(map(str, v["survived"])) or "none")
+            if v["failed"]:
+                cell += "; failed " + ", ".join(map(str, v["failed"]))
+            cells.append(cell)
+        out.append(f"| {sc} | " + " | ".join(cells) + " |")
+    out += ["", "| preset | scenario | value | result | steps | wall (s) | volume drift | mean density drift | energy drift / m g H |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    fmt = lambda x: "" if x is None or x != x else f"{x:.2e}"  # noqa: E731
+    for r in rows:
+        out.append(f"| {r['preset']} | {r['scenario']} | {r['value']} | {'ok' if r['survived'] else r['reason'][:80]} | "
+                   f"{r['steps'] or ''} | {fmt(r['wall_time_s'])} | {fmt(r['volume_drift'])} | "
+                   f"{fmt(r['mean_density_drift'])} | {fmt(r['energy_drift'])} |")
+    return "\n".join(out) + "\n"
 
 
 def main(argv=None):
@@ -96,25 +99,32 @@ def main(argv=None):
     os.makedirs(args.out, exist_ok=True)
     rows = []
     for preset in args.presets:
+        failed = set()
         for scenario, value, case in scenario_cases(args.quick):
-            if args.scenarios and scenario not in args.scenarios:
+            if (args.scenarios and scenario not in args.scenarios) or (scenario in failed and scenario != "precision"):
                 continue
             case = apply_overrides(case, preset=preset)
-            ok, reason, st = survives(case)
-            rows.append({"preset": preset, "scenario": scenario, "value": value, "survived": ok, "reason": reason,
-                         "steps": st.get("steps"), "wall_time_s": st.get("wall_time_s"),
-                         "volume_drift": st.get("volume_drift"), "mean_density_drift": st.get("mean_density_drift")})
-            print(f"{preset:12s} {scenario:26s} {str(value):6s} {'survived' if ok else 'FAILED'}: {reason[:90]}", flush=True)
+            res = survives(case)
+            if not res.survived:
+                failed.add(scenario)
+            rows.append({"preset": preset, "scenario": scenario, "value": value, "survived": res.survived,
+                         "reason": res.reason, "steps": res.stats.get("steps"), "wall_time_s": res.stats.get("wall_time_s"),
+                         "volume_drift": res.volume_drift, "mean_density_drift": res.mean_density_drift,
+                         "energy_drift": res.energy_drift})
+            print(f"{preset:12s} {scenario:26s} {str(value):6s} {'survived' if res.survived else 'FAILED'}: "
+                  f"{res.reason[:90]}", flush=True)
     envelope = {}
     for preset in args.presets:
         env = {}
         for scenario in sorted({r["scenario"] for r in rows}):
             vals = [r for r in rows if r["preset"] == preset and r["scenario"] == scenario]
-            good = [r["value"] for r in vals if r["survived"]]
-            env[scenario] = {"survived": good, "failed": [r["value"] for r in vals if not r["survived"]]}
+            env[scenario] = {"survived": [r["value"] for r in vals if r["survived"]],
+                             "failed": [r["value"] for r in vals if not r["survived"]]}
         envelope[preset] = env
     with open(os.path.join(args.out, "stress.json"), "w") as f:
         json.dump({"rows": rows, "envelope": envelope}, f, indent=1, default=str)
+    with open(os.path.join(args.out, "stress.md"), "w") as f:
+        f.write(markdown(envelope, rows))
     for preset, env in envelope.items():
         print(f"\n{preset}:")
         for scenario, v in env.items():

@@ -1,10 +1,11 @@
 """Uniform cell grid with a counting sort (cell size = kernel support / SPAN).
 
 Moving particles are re-binned every step and their data reordered by cell, so that a
-cell's particles lie contiguously: neighbours of a cell are the ranges start[c]..start[c+1]
-of the (2 SPAN + 1)^2 block around it. SPAN = 2 (cells of size h) scans 42 h^2/dx^2
-candidates per particle instead of the 61 of 2h cells. The prefix sum is a serial loop: cheap on the CPU, and
-ti.algorithms.PrefixSumExecutor does not run there in Taichi 1.7.
+cell's particles lie contiguously. Cells are numbered with y fastest, so each of the
+2 SPAN + 1 columns of the block around a cell is one contiguous range: a neighbour search
+is 5 range lookups, not 25. SPAN = 2 (cells of size h) scans 42 h^2/dx^2 candidates per
+particle instead of the 61 of 2h cells. The prefix sum is a serial loop: cheap on the CPU,
+and ti.algorithms.PrefixSumExecutor does not run there in Taichi 1.7.
 """
 import numpy as np
 import taichi as ti
@@ -18,7 +19,7 @@ class CellGrid:
     def __init__(self, lower, upper, support, capacity):
         self.lower = tuple(float(v) for v in lower)
         self.cell_size = float(support) / SPAN
-        self.stencil = (2 * SPAN + 1) ** 2
+        self.columns = 2 * SPAN + 1
         self.shape = tuple(int(np.ceil((u - l) / self.cell_size)) + 1 for l, u in zip(lower, upper))
         self.cells = self.shape[0] * self.shape[1]
         self.start = ti.field(ti.i32, shape=self.cells + 1)
@@ -36,18 +37,16 @@ class CellGrid:
         return c[0] * self.shape[1] + c[1]
 
     @ti.func
-    def stencil_cell(self, c, k):
-        """The k-th cell of the block around cell c that covers a support."""
-        w = 2 * SPAN + 1
-        return c + ti.Vector([k // w - SPAN, k % w - SPAN])
-
-    @ti.func
-    def cell_range(self, c):
-        """Begin and end of cell c's particles; an empty range outside the grid."""
+    def column_range(self, c, k):
+        """Begin and end of the particles in the k-th column of the block around cell c
+        (c inside the grid); an empty range outside the grid."""
+        cx = c[0] + k - SPAN
         begin, end = 0, 0
-        if 0 <= c[0] < self.shape[0] and 0 <= c[1] < self.shape[1]:
-            k = self.cell_index(c)
-            begin, end = self.start[k], self.start[k + 1]
+        if 0 <= cx < self.shape[0]:
+            low = ti.max(c[1] - SPAN, 0)
+            high = ti.min(c[1] + SPAN, self.shape[1] - 1)
+            begin = self.start[cx * self.shape[1] + low]
+            end = self.start[cx * self.shape[1] + high + 1]
         return begin, end
 
     @ti.kernel

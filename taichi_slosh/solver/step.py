@@ -267,8 +267,8 @@ class Solver:
         moment = ti.Matrix.zero(float, 3, 3)           # MLS: sum W V P P^T, P = (1, x_j - x_b)
         rhs = ti.Matrix.zero(float, 3, 3)              # columns: scalar, v_x, v_y
         cb = self.fluid_grid.cell_coords(xb)
-        for off in range(self.fluid_grid.stencil):
-            begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(cb, off))
+        for off in range(self.fluid_grid.columns):
+            begin, end = self.fluid_grid.column_range(cb, off)
             for j in range(begin, end):
                 xj = self.fluid.x[j]
                 r = (xb - xj).norm()
@@ -278,8 +278,8 @@ class Solver:
                     moment, rhs = self._accumulate(moment, rhs, wv, xj - xb, self._carried(rhoj, xb - xj, gb), self.fluid.v[j])
         if ti.static(from_repulsive):
             wb = self.wall_grid.cell_coords(xb)
-            for off in range(self.wall_grid.stencil):
-                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wb, off))
+            for off in range(self.wall_grid.columns):
+                begin, end = self.wall_grid.column_range(wb, off)
                 for j in range(begin, end):
                     if self.walls.kind[j] == REPULSIVE and self.walls.normal[j].dot(self.walls.normal[b]) > 0.0:
                         xj = self.walls.x[j]
@@ -381,8 +381,8 @@ class Solver:
             support = kernel_value(0.0, self.h) * self.fluid.mass[i] / self.fluid.rho[i]
             G = ti.Matrix.zero(float, DIM, DIM)   # sum V_j (v_j - v_i) (x) grad W
             ci = self.fluid_grid.cell_coords(xi)
-            for off in range(self.fluid_grid.stencil):
-                begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(ci, off))
+            for off in range(self.fluid_grid.columns):
+                begin, end = self.fluid_grid.column_range(ci, off)
                 for j in range(begin, end):
                     x_ij = xi - self.fluid.x[j]
                     r = x_ij.norm()
@@ -393,8 +393,8 @@ class Solver:
                         G += V * (self.fluid.v[j] - vi).outer_product(gw)
                         support += V * kernel_value(r, self.h)
             wi = self.wall_grid.cell_coords(xi)
-            for off in range(self.wall_grid.stencil):
-                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wi, off))
+            for off in range(self.wall_grid.columns):
+                begin, end = self.wall_grid.column_range(wi, off)
                 for b in range(begin, end):
                     x_ib = xi - self.walls.x[b]
                     r = x_ib.norm()
@@ -429,8 +429,8 @@ class Solver:
                 gi = self.body_force(xi, ti.Vector.zero(float, DIM), gx, gy, omega, alpha)
             drho = 0.0
             ci = self.fluid_grid.cell_coords(xi)
-            for off in range(self.fluid_grid.stencil):
-                begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(ci, off))
+            for off in range(self.fluid_grid.columns):
+                begin, end = self.fluid_grid.column_range(ci, off)
                 for j in range(begin, end):
                     x_ij = xi - self.fluid.x[j]
                     r2 = x_ij.norm_sqr()
@@ -445,8 +445,8 @@ class Solver:
                             drho += terms.density_diffusion(self.delta, self.h, self.c, mj / rhoj, rhoi, rhoj,
                                                             jump, x_ij, r2, grad_w)
             wi = self.wall_grid.cell_coords(xi)
-            for off in range(self.wall_grid.stencil):
-                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wi, off))
+            for off in range(self.wall_grid.columns):
+                begin, end = self.wall_grid.column_range(wi, off)
                 for b in range(begin, end):
                     x_ib = xi - self.walls.x[b]
                     r2 = x_ib.norm_sqr()
@@ -490,8 +490,8 @@ class Solver:
                 Ri = self.fluid.R[i]
             acc = ti.Vector.zero(float, DIM)
             ci = self.fluid_grid.cell_coords(xi)
-            for off in range(self.fluid_grid.stencil):
-                begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(ci, off))
+            for off in range(self.fluid_grid.columns):
+                begin, end = self.fluid_grid.column_range(ci, off)
                 for j in range(begin, end):
                     x_ij = xi - self.fluid.x[j]
                     r2 = x_ij.norm_sqr()
@@ -503,8 +503,8 @@ class Solver:
                         acc += self.pair_acceleration(x_ij, r2, vi - self.fluid.v[j], rhoi, pi, rhoj,
                                                       self.pressure(rhoj), self.fluid.mass[j], Li, Ri, Rj)
             wi = self.wall_grid.cell_coords(xi)
-            for off in range(self.wall_grid.stencil):
-                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wi, off))
+            for off in range(self.wall_grid.columns):
+                begin, end = self.wall_grid.column_range(wi, off)
                 for b in range(begin, end):
                     x_ib = xi - self.walls.x[b]
                     r2 = x_ib.norm_sqr()
@@ -547,8 +547,8 @@ class Solver:
             mass_sum = 0.0
             volume_sum = 0.0
             ci = self.fluid_grid.cell_coords(xi)
-            for off in range(self.fluid_grid.stencil):
-                begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(ci, off))
+            for off in range(self.fluid_grid.columns):
+                begin, end = self.fluid_grid.column_range(ci, off)
                 for j in range(begin, end):
                     r = (xi - self.fluid.x[j]).norm()
                     if r < self.support:
@@ -556,8 +556,8 @@ class Solver:
                         mass_sum += self.fluid.mass[j] * w
                         volume_sum += self.fluid.mass[j] / self.fluid.rho[j] * w
             wi = self.wall_grid.cell_coords(xi)
-            for off in range(self.wall_grid.stencil):
-                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wi, off))
+            for off in range(self.wall_grid.columns):
+                begin, end = self.wall_grid.column_range(wi, off)
                 for b in range(begin, end):
                     r = (xi - self.walls.x[b]).norm()
                     if r < self.support and self.walls.faces(b, xi):
@@ -602,8 +602,8 @@ class Solver:
             fi = a + b.dot(xi)
             g = ti.Vector.zero(float, DIM)
             ci = self.fluid_grid.cell_coords(xi)
-            for off in range(self.fluid_grid.stencil):
-                begin, end = self.fluid_grid.cell_range(self.fluid_grid.stencil_cell(ci, off))
+            for off in range(self.fluid_grid.columns):
+                begin, end = self.fluid_grid.column_range(ci, off)
                 for j in range(begin, end):
                     x_ij = xi - self.fluid.x[j]
                     r = x_ij.norm()
@@ -611,8 +611,8 @@ class Solver:
                         V = self.fluid.mass[j] / self.fluid.rho[j]
                         g += V * (a + b.dot(self.fluid.x[j]) - fi) * x_ij / r * kernel_derivative(r, self.h)
             wi = self.wall_grid.cell_coords(xi)
-            for off in range(self.wall_grid.stencil):
-                begin, end = self.wall_grid.cell_range(self.wall_grid.stencil_cell(wi, off))
+            for off in range(self.wall_grid.columns):
+                begin, end = self.wall_grid.column_range(wi, off)
                 for k in range(begin, end):
                     x_ik = xi - self.walls.x[k]
                     r = x_ik.norm()

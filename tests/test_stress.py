@@ -1,0 +1,48 @@
+"""Fast stress cases (the full envelope is tools/stress.py): resonant surge for every preset,
+a steep pitch, a large time-step factor and a long free oscillation must survive, and the
+long run must conserve volume and not gain energy."""
+import math
+
+import pytest
+
+import taichi_slosh as ts
+from taichi_slosh.settings import PRESETS, apply_overrides
+from taichi_slosh.stability import survives
+from taichi_slosh.theory import natural_frequency
+from helpers import free_oscillation_case, surge_case
+
+T1_SURGE = 2 * math.pi / natural_frequency(1.73, 0.6)
+
+
+@pytest.mark.parametrize("preset", sorted(PRESETS))
+def test_resonant_surge_survives_two_periods(preset):
+    case = surge_case(dx=0.06, t_end=2 * T1_SURGE, preset=preset)
+    case.motion.surge.period = T1_SURGE
+    res = survives(case)
+    assert res.survived, res.reason
+    assert abs(res.volume_drift) < 0.01
+
+
+def test_pitch_at_15_degrees_survives_the_first_impact():
+    case = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.005, "numerics.t_end": 0.8})
+    case.motion.pitch.amplitude = math.radians(15)
+    res = survives(case)
+    assert res.survived, res.reason
+
+
+def test_time_step_factor_one_survives():
+    case = apply_overrides(surge_case(dx=0.06, t_end=1.5), settings={"numerics.cfl": 1.0, "numerics.force_factor": 1.0})
+    res = survives(case)
+    assert res.survived, res.reason
+
+
+def test_long_free_oscillation_keeps_volume_and_loses_energy():
+    h = 0.12
+    periods = 5
+    case = free_oscillation_case(dx=h / 8, amplitude=0.006,
+                                 t_end=periods * 2 * math.pi / natural_frequency(0.3, h))
+    res = survives(case, check_every=0.5)
+    assert res.survived, res.reason
+    assert abs(res.volume_drift) < 0.005
+    assert abs(res.mean_density_drift) < 0.005
+    assert res.energy_drift < 0.0        # a free wave can only lose energy to viscosity
