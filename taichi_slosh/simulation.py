@@ -83,8 +83,7 @@ class Simulation:
 
     def _evaluate(self):
         """Accelerations at t = 0: a step of length zero."""
-        self.solver.advance(0.0, *self._kinematics(), 0)
-        self._status = self.solver.status.to_numpy()
+        self._status = self.solver.advance(0.0, *self._kinematics(), 0)
         self._check()
         self.dt = self._next_dt()
 
@@ -117,8 +116,7 @@ class Simulation:
         self.steps += 1
         interval = self.case.features.density_correction_interval
         shepard = int(bool(interval) and self.steps % interval == 0)
-        self.solver.advance(dt, *self._kinematics(), shepard)
-        self._status = self.solver.status.to_numpy()
+        self._status = self.solver.advance(dt, *self._kinematics(), shepard)
         self._check()
         self.dt = self._next_dt()
 

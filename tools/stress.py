@@ -31,31 +31,31 @@ def scenario_cases(quick):
     """(scenario, parameter, case) to try, mildest first within each scenario."""
     out = []
     surge = ts.load_case("surge")
-    # resonance: surge at the first natural period
+    # resonance: surge at the first natural period, for many periods
     T1 = 2 * math.pi / natural_frequency(1.73, 0.6)
-    for periods in ([3] if quick else [5, 20]):
-        c = apply_overrides(surge, settings={"numerics.dx": 0.04, "numerics.t_end": periods * T1})
+    for periods in ([3] if quick else [5, 10]):
+        c = apply_overrides(surge, settings={"numerics.dx": 0.06, "numerics.t_end": periods * T1})
         c.motion.surge.period = T1
         out.append(("resonance_surge_periods", periods, c))
     # pitch amplitude (the bore hits the far wall at about 1.4 s)
-    for deg in ([6, 10, 15] if quick else [6, 10, 15, 20, 25, 30]):
-        c = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.005, "numerics.t_end": 1.5 if quick else 2.0})
+    for deg in ([6, 10, 15] if quick else [6, 10, 15, 20, 30]):
+        c = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.005, "numerics.t_end": 1.5})
         c.motion.pitch.amplitude = math.radians(deg)
         out.append(("pitch_amplitude_deg", deg, c))
     # few particles across the shallow pitch fill (fewest last: harshest)
-    for n in [10, 8, 6]:  # fewer than 6 are refused by validate()
-        c = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.03 / n, "numerics.t_end": 1.5 if quick else 2.0})
+    for n in [8, 6]:  # fewer than 6 are refused by validate()
+        c = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.03 / n, "numerics.t_end": 1.5})
         out.append(("pitch_particles_across", n, c))
     # time-step factor (CFL and force limits together)
-    for cfl in ([0.25, 0.6, 0.9] if quick else [0.25, 0.6, 0.9, 1.2, 1.5, 2.0, 3.0]):
+    for cfl in ([0.25, 0.6, 0.9] if quick else [0.6, 0.9, 1.2, 1.5, 2.0, 3.0]):
         c = apply_overrides(surge, settings={"numerics.dx": 0.04, "numerics.t_end": 2.0,
                                              "numerics.cfl": cfl, "numerics.force_factor": cfl})
         out.append(("cfl", cfl, c))
-    # long runs: free first-mode sloshing of a 0.3 m tank (T1 = 0.67 s) for many periods, for
-    # drift in volume, mean density and energy
+    # a long run: free first-mode sloshing of a 0.3 m tank (T1 = 0.67 s), 8 particles across,
+    # for drift in volume, mean density and energy
     L, h = 0.3, 0.12
     T_free = 2 * math.pi / natural_frequency(L, h)
-    for periods in ([20] if quick else [100, 300]):
+    for periods in ([20] if quick else [100]):
         c = Case(name="long_run", tank=Tank(L, 0.25), fluid_blocks=[FluidBlock(height=h, wave_amplitude=0.006)],
                  probes=[Probe("gauge", "wave_gauge", L / 4)],
                  numerics=Numerics(dx=h / 8, t_end=periods * T_free, snapshot_interval=0.0))

@@ -571,9 +571,11 @@ class Solver:
 
     # ---------------------------------------------------------------- one step, one launch
     @ti.kernel
-    def advance(self, dt: float, gx: float, gy: float, omega: float, alpha: float, shepard: ti.i32):
+    def advance(self, dt: float, gx: float, gy: float, omega: float, alpha: float,
+                shepard: ti.i32) -> ti.types.vector(6, float):
         """The whole step of the module docstring in one kernel: each phase's loop is a
-        top-level loop, so they run in order, each in parallel (launch overhead once)."""
+        top-level loop, so they run in order, each in parallel (launch overhead once).
+        Returns `status` (a second launch to read it cost 0.2 ms a step)."""
         self._drift(dt)
         self.fluid_grid._bin(self.fluid.x, self.fluid.n)
         self.fluid._reorder(self.fluid_grid.order)
@@ -590,6 +592,7 @@ class Solver:
         self._kick(dt)
         if ti.static(self.terms.density_correction):
             self._shepard_density(shepard)
+        return ti.Vector([self.status[k] for k in ti.static(range(6))])
 
     # ---------------------------------------------------------------- diagnostics
     @ti.kernel
