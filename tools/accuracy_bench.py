@@ -8,9 +8,10 @@ time, one curve per preset, points labelled by particles across the depth).
 
 Problems:
   hydrostatic   still 0.3 m fill in a 0.6 x 0.4 m tank: |mean bottom pressure / rho g h - 1|
-  free_mode     first mode of a 0.3 m tank, 0.12 m fill, four periods: |period / linear theory - 1|
-  surge_offres  1.73 m tank, 0.6 m fill, A = 2 mm at 0.7 omega_1 (linear regime): RMS gauge
-                error against the linear transient, relative to its peak
+  free_mode     first mode of a 0.3 m tank, 0.12 m fill, 6 mm at the walls (k a = 0.06), four
+                periods: |period / linear theory - 1|
+  surge_offres  1.73 m tank, 0.6 m fill, A = 20 mm at 0.7 omega_1: a 40 mm linear response
+                (k a = 0.07) against the linear transient: RMS gauge error over its peak
   surge_t13     the paper's 1.73 m tank at T = 1.3 s, A = 32 mm, 10 s: RMS gauge difference
                 from linear theory relative to its peak (not a linear regime: a comparison)
   wave_decay    from the free_mode runs: the effective viscosity nu_num = decay / (2 k^2) of
@@ -57,7 +58,7 @@ def hydrostatic(n_depth):
 
 def free_mode(n_depth):
     L, h = 0.3, 0.12
-    case = Case(name="free_mode", tank=Tank(L, 0.25), fluid_blocks=[FluidBlock(height=h, wave_amplitude=0.003)],
+    case = Case(name="free_mode", tank=Tank(L, 0.25), fluid_blocks=[FluidBlock(height=h, wave_amplitude=0.006)],
                 probes=[Probe("gauge", "wave_gauge", L / 4)],
                 numerics=Numerics(dx=h / n_depth, t_end=2.7, probe_interval=0.005, snapshot_interval=0.0))
     expected = 2 * math.pi / natural_frequency(L, h)
@@ -85,7 +86,9 @@ def _surge(name, n_depth, amplitude, period, t_end):
 
 def surge_offres(n_depth):
     w1 = natural_frequency(1.73, 0.6)
-    return _surge("surge_offres", n_depth, 0.002, 2 * math.pi / (0.7 * w1), 2 * 2 * math.pi / (0.7 * w1))
+    # a linear wave must be both small (k a << 1) and resolved (a of a few dx): with
+    # k h = 1.1, a / dx = (k a) n / 1.1, so 40 mm is 0.7 dx at n = 10 and 2 dx at n = 30
+    return _surge("surge_offres", n_depth, 0.02, 2 * math.pi / (0.7 * w1), 2 * 2 * math.pi / (0.7 * w1))
 
 
 def surge_t13(n_depth):
