@@ -10,15 +10,18 @@ from helpers import free_oscillation_case, surge_case
 
 
 def test_first_mode_period_matches_linear_theory():
-    # 24 particles across the depth, four periods: +2.2% (16 across: +3.9%)
-    case = free_oscillation_case()
+    # 24 particles across the depth, four periods, 6 mm at the walls (k a = 0.06, a = 1.2 dx):
+    # +0.5% (16 across: +0.2%, 10 across: -3.7%; docs/benchmarks.md). A 3 mm wave is
+    # below the particle noise at this spacing: its fitted period moved by 0.8% with the
+    # summation order alone.
+    case = free_oscillation_case(amplitude=0.006)
     sim = ts.Simulation(case)
     sim.run()
     t, eta = sim.probe("gauge")
     expected = 2 * math.pi / natural_frequency(0.3, 0.12)
     period = fitted_period(t, eta, expected)
     print(f"period {period:.4f} s, linear theory {expected:.4f} s, error {100 * (period / expected - 1):.2f}%")
-    assert period == pytest.approx(expected, rel=0.03)
+    assert period == pytest.approx(expected, rel=0.02)
     # the gauge starts on the cosine surface
     assert eta[0] == pytest.approx(case.fluid_blocks[0].wave_amplitude * math.cos(math.pi * 0.075 / 0.3), abs=0.0005)
 

@@ -133,13 +133,14 @@ def run_one(problem, n_depth, preset, overrides, series_dir=None):
 def derived_rows(row):
     """Rows of the problems measured from another problem's runs (wave_decay from free_mode)."""
     if row["problem"] == "free_mode":
-        return [dict(row, problem="wave_decay", error=row.get("nu_num", float("nan")))]
+        # a negative nu_num is a growing wave (noise feeding it): as wrong as its size says
+        return [dict(row, problem="wave_decay", error=abs(row.get("nu_num", float("nan"))))]
     return []
 
 
 METRIC = {"hydrostatic": "|p_bottom / rho g h - 1|", "free_mode": "|T / T_linear - 1|",
           "surge_offres": "RMS gauge error / peak", "surge_t13": "RMS difference from linear / peak",
-          "wave_decay": "nu_num (m^2/s)"}
+          "wave_decay": "|nu_num| (m^2/s)"}
 
 
 def convergence_order(rows):
@@ -243,7 +244,8 @@ def summary(rows):
                 elif r["status"] != "ok":
                     cells.append("unstable")
                 else:
-                    cells.append(f"{r['error']:.3g} ({r['wall_time_s']:.0f} s)")
+                    value = r["nu_num"] if problem == "wave_decay" else r["error"]  # signed: < 0 grows
+                    cells.append(f"{value:.3g} ({r['wall_time_s']:.0f} s)")
             order = convergence_order([r for r in pr if r["preset"] == preset])
             out.append(f"| {preset} | " + " | ".join(cells) + f" | {order:.2f} |")
         front = pareto_front(pr)
@@ -290,8 +292,13 @@ def main(argv=None):
                    help="an extra curve: a preset with single-feature switches, e.g. improved,kgc=off")
     p.add_argument("--resolutions", type=int, nargs="*", help="particles across the depth (overrides the sweep)")
     p.add_argument("--out", default="docs/bench")
+    p.add_argument("--replot", action="store_true", help="only redo the tables and plots from OUT/accuracy.json")
     args = p.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
+    if args.replot:
+        rows = [r for r in load_rows(os.path.join(args.out, "accuracy.json")) if r["problem"] in PROBLEMS]
+        save(rows + [d for r in rows for d in derived_rows(r)], args.out)
+        return
     variants = [(preset, {}) for preset in args.presets]
     for spec in args.switch:
         preset, *kv = spec.split(",")

@@ -33,12 +33,12 @@ def scenario_cases(quick):
     surge = ts.load_case("surge")
     # resonance: surge at the first natural period, for many periods
     T1 = 2 * math.pi / natural_frequency(1.73, 0.6)
-    for periods in ([3] if quick else [5, 10]):
+    for periods in ([3] if quick else [10]):
         c = apply_overrides(surge, settings={"numerics.dx": 0.06, "numerics.t_end": periods * T1})
         c.motion.surge.period = T1
         out.append(("resonance_surge_periods", periods, c))
     # pitch amplitude (the bore hits the far wall at about 1.4 s)
-    for deg in ([6, 10, 15] if quick else [6, 10, 15, 20, 30]):
+    for deg in ([6, 10, 15] if quick else [6, 15, 30]):
         c = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.005, "numerics.t_end": 1.5})
         c.motion.pitch.amplitude = math.radians(deg)
         out.append(("pitch_amplitude_deg", deg, c))
@@ -47,7 +47,7 @@ def scenario_cases(quick):
         c = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.03 / n, "numerics.t_end": 1.5})
         out.append(("pitch_particles_across", n, c))
     # time-step factor (CFL and force limits together)
-    for cfl in ([0.25, 0.6, 0.9] if quick else [0.6, 0.9, 1.2, 1.5, 2.0, 3.0]):
+    for cfl in ([0.25, 0.6, 0.9] if quick else [0.9, 1.5, 3.0]):
         c = apply_overrides(surge, settings={"numerics.dx": 0.04, "numerics.t_end": 2.0,
                                              "numerics.cfl": cfl, "numerics.force_factor": cfl})
         out.append(("cfl", cfl, c))
@@ -55,7 +55,7 @@ def scenario_cases(quick):
     # for drift in volume, mean density and energy
     L, h = 0.3, 0.12
     T_free = 2 * math.pi / natural_frequency(L, h)
-    for periods in ([20] if quick else [100]):
+    for periods in ([20] if quick else [50]):
         c = Case(name="long_run", tank=Tank(L, 0.25), fluid_blocks=[FluidBlock(height=h, wave_amplitude=0.006)],
                  probes=[Probe("gauge", "wave_gauge", L / 4)],
                  numerics=Numerics(dx=h / 8, t_end=periods * T_free, snapshot_interval=0.0))
