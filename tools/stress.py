@@ -67,6 +67,11 @@ def scenario_cases(quick):
     return out
 
 
+def refused(row):
+    """Input that validate() rejects before any run: outside the tested range, not a failure."""
+    return row["reason"].startswith("rejected")
+
+
 def markdown(envelope, rows):
     scenarios = sorted({r["scenario"] for r in rows})
     out = ["| scenario | " + " | ".join(envelope) + " |", "|---" * (len(envelope) + 1) + "|"]
@@ -77,6 +82,8 @@ def markdown(envelope, rows):
             cell = "survived " + (", ".join(map(str, v["survived"])) or "none")
             if v["failed"]:
                 cell += "; failed " + ", ".join(map(str, v["failed"]))
+            if v.get("refused"):
+                cell += "; refused by validate() " + ", ".join(map(str, v["refused"]))
             cells.append(cell)
         out.append(f"| {sc} | " + " | ".join(cells) + " |")
     out += ["", "| preset | scenario | value | result | steps | wall (s) | volume drift | mean density drift | energy drift / m g H |",
@@ -106,7 +113,7 @@ def main(argv=None):
             case = apply_overrides(case, preset=preset)
             res = survives(case)
             if not res.survived:
-                failed.add(scenario)
+                failed.add(scenario)  # refused input ends a scenario too: harsher is refused as well
             rows.append({"preset": preset, "scenario": scenario, "value": value, "survived": res.survived,
                          "reason": res.reason, "steps": res.stats.get("steps"), "wall_time_s": res.stats.get("wall_time_s"),
                          "volume_drift": res.volume_drift, "mean_density_drift": res.mean_density_drift,
@@ -119,7 +126,8 @@ def main(argv=None):
         for scenario in sorted({r["scenario"] for r in rows}):
             vals = [r for r in rows if r["preset"] == preset and r["scenario"] == scenario]
             env[scenario] = {"survived": [r["value"] for r in vals if r["survived"]],
-                             "failed": [r["value"] for r in vals if not r["survived"]]}
+                             "failed": [r["value"] for r in vals if not r["survived"] and not refused(r)],
+                             "refused": [r["value"] for r in vals if refused(r)]}
         envelope[preset] = env
     with open(os.path.join(args.out, "stress.json"), "w") as f:
         json.dump({"rows": rows, "envelope": envelope}, f, indent=1, default=str)
