@@ -1,6 +1,6 @@
 """Fast stress cases (the full envelope is tools/stress.py): resonant surge for every preset,
-a steep pitch, a large time-step factor and a long free oscillation must survive, and the
-long run must conserve volume and not gain energy."""
+a steep pitch, a large time-step factor and a long free oscillation must survive; the long
+run must conserve volume, and without KGC a free wave must conserve energy."""
 import math
 
 import pytest
@@ -36,7 +36,7 @@ def test_time_step_factor_one_survives():
     assert res.survived, res.reason
 
 
-def test_long_free_oscillation_keeps_volume_and_loses_energy():
+def test_long_free_oscillation_keeps_volume():
     h = 0.12
     periods = 5
     case = free_oscillation_case(dx=h / 8, amplitude=0.006,
@@ -45,4 +45,16 @@ def test_long_free_oscillation_keeps_volume_and_loses_energy():
     assert res.survived, res.reason
     assert abs(res.volume_drift) < 0.005
     assert abs(res.mean_density_drift) < 0.005
-    assert res.energy_drift < 0.0        # a free wave can only lose energy to viscosity
+
+
+def test_without_kgc_a_free_wave_conserves_energy():
+    # the symmetric pressure term conserves energy: over 10 periods at 8 particles across
+    # the drift is 4e-5 m g H. With KGC in the pressure term (L_i grad W is not
+    # antisymmetric) `improved` loses 1.7e-2 m g H over the same run (docs/benchmarks.md).
+    h = 0.12
+    case = free_oscillation_case(dx=h / 8, amplitude=0.006,
+                                 t_end=10 * 2 * math.pi / natural_frequency(0.3, h))
+    case = apply_overrides(case, settings={"kgc": False})
+    res = survives(case, check_every=1.0)
+    assert res.survived, res.reason
+    assert abs(res.energy_drift) < 2e-3
