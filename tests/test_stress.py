@@ -36,12 +36,15 @@ def test_time_step_factor_one_survives():
     assert res.survived, res.reason
 
 
-def test_long_free_oscillation_keeps_volume():
+def free_run(periods):
+    """Free first-mode sloshing of the 0.3 m tank at 8 particles across, for `periods`."""
     h = 0.12
-    periods = 5
-    case = free_oscillation_case(dx=h / 8, amplitude=0.006,
+    return free_oscillation_case(dx=h / 8, amplitude=0.006,
                                  t_end=periods * 2 * math.pi / natural_frequency(0.3, h))
-    res = survives(case, check_every=0.5)
+
+
+def test_long_free_oscillation_keeps_volume():
+    res = survives(free_run(5), check_every=0.5)
     assert res.survived, res.reason
     assert abs(res.volume_drift) < 0.005
     assert abs(res.mean_density_drift) < 0.005
@@ -51,10 +54,6 @@ def test_without_kgc_a_free_wave_conserves_energy():
     # the symmetric pressure term conserves energy: over 10 periods at 8 particles across
     # the drift is 4e-5 m g H. With KGC in the pressure term (L_i grad W is not
     # antisymmetric) `improved` loses 1.7e-2 m g H over the same run (docs/benchmarks.md).
-    h = 0.12
-    case = free_oscillation_case(dx=h / 8, amplitude=0.006,
-                                 t_end=10 * 2 * math.pi / natural_frequency(0.3, h))
-    case = apply_overrides(case, settings={"kgc": False})
-    res = survives(case, check_every=1.0)
+    res = survives(apply_overrides(free_run(10), settings={"kgc": False}), check_every=1.0)
     assert res.survived, res.reason
     assert abs(res.energy_drift) < 2e-3

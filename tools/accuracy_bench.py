@@ -118,7 +118,7 @@ def run_one(problem, n_depth, preset, overrides, series_dir=None):
     label = preset + "".join(f",{k}={v}" for k, v in overrides.items())
     if series_dir and sim.probes is not None:
         os.makedirs(series_dir, exist_ok=True)
-        np.savez_compressed(os.path.join(series_dir, f"{problem}_{label.replace(',', '_')}_n{n_depth}.npz"),
+        np.savez_compressed(series_path(series_dir, problem, label, n_depth),
                             **{f"{k}_{q}": v for k in sim.series for q, v in zip(("t", "value"), sim.probe(k))})
     return {
         "problem": problem, "preset": label,
@@ -130,6 +130,43 @@ def run_one(problem, n_depth, preset, overrides, series_dir=None):
     }
 
 
+def series_path(series_dir, problem, preset, n_depth):
+    return os.path.join(series_dir, f"{problem}_{preset.replace(',', '_')}_n{n_depth}.npz")
+
+
+def gauge_history(out, problem, preset, n_depth):
+    """(t, elevation) of a run's first probe from OUT/series, or None when not saved."""
+    path = series_path(os.path.join(out, "series"), problem, preset, n_depth)
+    if not os.path.exists(path):
+        return None
+    d = np.load(path)
+    name = PROBLEMS[problem](n_depth)[0].probes[0].name
+    return d[f"{name}_t"], d[f"{name}_value"]
+
+
+def self_convergence(rows, problem, out):
+    """{preset: {n: RMS difference from the preset's finest run / linear peak}}: whether a
+    preset converges at all, where the reference answer (surge_t13) is not linear theory."""
+    result = {}
+    for preset in sorted({r["preset"] for r in rows if r["problem"] == problem}):
+        ns = sorted(r["n_depth"] for r in rows
+                    if r["problem"] == problem and r["preset"] == preset and r["status"] == "ok")
+        finest = gauge_history(out, problem, preset, ns[-1]) if len(ns) >= 2 else None
+        if finest is None:
+            continue
+        t, ref = finest
+        case = PROBLEMS[problem](ns[-1])[0]
+        peak = np.abs(wave_elevation(case, case.probes[0].x, t)).max()
+        diffs = {}
+        for n in ns[:-1]:
+            run = gauge_history(out, problem, preset, n)
+            if run is not None:
+                diffs[n] = float(np.sqrt(np.mean((np.interp(t, *run) - ref) ** 2)) / peak)
+        if diffs:
+            result[preset] = (ns[-1], diffs)
+    return result
+
+
 def derived_rows(row):
     """Rows of the problems measured from another problem's runs (wave_decay from free_mode)."""
     if row["problem"] == "free_mode":
@@ -138,6 +175,7 @@ def derived_rows(row):
     return []
 
 
+GAUGE_PROBLEMS = ("free_mode", "surge_offres", "surge_t13")   # judged on a wave-gauge history
 METRIC = {"hydrostatic": "|p_bottom / rho g h - 1|", "free_mode": "|T / T_linear - 1|",
           "surge_offres": "RMS gauge error / peak", "surge_t13": "RMS difference from linear / peak",
           "wave_decay": "|nu_num| (m^2/s)"}
@@ -204,12 +242,11 @@ def plot_histories(rows, problem, out):
     fig, ax = plt.subplots(figsize=(9, 3.6))
     t_ref = None
     for r in sorted((r for r in pr if r["n_depth"] == n), key=lambda r: r["preset"]):
-        path = os.path.join(out, "series", f"{problem}_{r['preset'].replace(',', '_')}_n{n}.npz")
-        if not os.path.exists(path):
+        run = gauge_history(out, problem, r["preset"], n)
+        if run is None:
             continue
-        d = np.load(path)
-        t_ref = d[f"{gauge.name}_t"]
-        ax.plot(t_ref, 1000 * d[f"{gauge.name}_value"], lw=0.9, label=f"{r['preset']} ({r['error']:.3g})")
+        t_ref, eta = run
+        ax.plot(t_ref, 1000 * eta, lw=0.9, label=f"{r['preset']} ({r['error']:.3g})")
     if t_ref is None:
         plt.close(fig)
         return
@@ -224,17 +261,18 @@ def plot_histories(rows, problem, out):
     plt.close(fig)
 
 
-def summary(rows):
+def summary(rows, out):
     """Markdown: per problem, a table of error and wall time per preset and resolution, the
-    convergence order per preset and the Pareto front."""
-    out = []
+    convergence order per preset, the Pareto front and, for the gauge problems, each
+    preset's self-convergence."""
+    lines = []
     for problem in [p for p in list(PROBLEMS) + ["wave_decay"] if any(r["problem"] == p for r in rows)]:
         pr = [r for r in rows if r["problem"] == problem]
         ns = sorted({r["n_depth"] for r in pr})
         presets = sorted({r["preset"] for r in pr})
-        out += [f"### {problem}: {METRIC.get(problem, 'error')}", "",
-                "| preset | " + " | ".join(f"n = {n}" for n in ns) + " | order p (error ~ dx^p) |",
-                "|---" * (len(ns) + 2) + "|"]
+        lines += [f"### {problem}: {METRIC.get(problem, 'error')}", "",
+                  "| preset | " + " | ".join(f"n = {n}" for n in ns) + " | order p (error ~ dx^p) |",
+                  "|---" * (len(ns) + 2) + "|"]
         for preset in presets:
             cells = []
             for n in ns:
@@ -247,11 +285,18 @@ def summary(rows):
                     value = r["nu_num"] if problem == "wave_decay" else r["error"]  # signed: < 0 grows
                     cells.append(f"{value:.3g} ({r['wall_time_s']:.0f} s)")
             order = convergence_order([r for r in pr if r["preset"] == preset])
-            out.append(f"| {preset} | " + " | ".join(cells) + f" | {order:.2f} |")
+            lines.append(f"| {preset} | " + " | ".join(cells) + f" | {order:.2f} |")
         front = pareto_front(pr)
-        out += ["", "Pareto front (cheapest first): " + ", ".join(
+        lines += ["", "Pareto front (cheapest first): " + ", ".join(
             f"{r['preset']} n = {r['n_depth']} ({r['error']:.3g} in {r['wall_time_s']:.0f} s)" for r in front), ""]
-    return "\n".join(out)
+        if problem in GAUGE_PROBLEMS:
+            conv = self_convergence(rows, problem, out)
+            if conv:
+                lines += ["Self-convergence (RMS difference from the same preset's finest run, over the linear peak):", ""]
+                lines += [f"- {preset} (against n = {finest}): " + ", ".join(f"n = {n}: {d:.3g}" for n, d in diffs.items())
+                          for preset, (finest, diffs) in conv.items()]
+                lines.append("")
+    return "\n".join(lines)
 
 
 def load_rows(path):
@@ -261,7 +306,9 @@ def load_rows(path):
     return []
 
 
-def save(rows, out):
+def save(rows, out, plot_problems=None):
+    """Write the JSON, CSV and markdown of all rows; redraw the plots of `plot_problems`
+    (default: every problem in rows)."""
     keys = ["problem", "preset"]
     rows.sort(key=lambda r: (list(PROBLEMS).index(r["problem"]) if r["problem"] in PROBLEMS else 99,
                              r["preset"], r["n_depth"]))
@@ -275,10 +322,10 @@ def save(rows, out):
         w.writeheader()
         w.writerows(rows)
     with open(os.path.join(out, "accuracy.md"), "w") as f:
-        f.write(summary(rows) + "\n")
-    for problem in {r["problem"] for r in rows}:
+        f.write(summary(rows, out) + "\n")
+    for problem in plot_problems or {r["problem"] for r in rows}:
         plot([r for r in rows if r["problem"] == problem], problem, os.path.join(out, f"{problem}.png"))
-        if problem in ("free_mode", "surge_offres", "surge_t13"):
+        if problem in GAUGE_PROBLEMS:
             plot_histories(rows, problem, out)
     return orders
 
@@ -312,7 +359,7 @@ def main(argv=None):
                 new = [r] + derived_rows(r)
                 rows = [o for o in rows if (o["problem"], o["preset"], o["n_depth"]) not in
                         {(x["problem"], x["preset"], x["n_depth"]) for x in new}] + new
-                save(rows, args.out)
+                save(rows, args.out, plot_problems={x["problem"] for x in new})
                 extra = f" nu_num={r['nu_num']:.3g}" if "nu_num" in r else ""
                 print(f"{problem:13s} {r['preset']:28s} n={n:3d} N={r['particles']:6d} steps={r['steps']:6d} "
                       f"wall={r['wall_time_s']:7.1f}s compile={r['compile_time_s']:5.1f}s "
