@@ -117,6 +117,8 @@ class Features:
     density_diffusion: float = 0.1     # delta of the delta-SPH term; 0: off
     density_diffusion_form: str = "renormalised"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
     artificial_viscosity: float = 0.05  # Monaghan's alpha; 0: off
+    viscosity_jump: str = "plain"      # velocity jump the dissipation sees: "plain" (v_i - v_j) | "reconstructed" (less its linear part)
+    riemann_limiter: float = 0.0       # eta of the low-dissipation Riemann limiter (Zhang, Hu & Adams 2017, about 3); 0: off
 
     def changes(self) -> dict[str, Any]:
         """The switches set away from the preset's own values."""
@@ -460,6 +462,9 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _fraction_range(f.isotropic_coefficient, "features.isotropic_coefficient", 0.0, 1.0)
     _fraction_range(f.density_diffusion, "features.density_diffusion", 0.0, 1.0)
     _fraction_range(f.artificial_viscosity, "features.artificial_viscosity", 0.0, 1.0)
+    _check(f.viscosity_jump in ("plain", "reconstructed"),
+           f"features.viscosity_jump: must be plain or reconstructed, got {f.viscosity_jump!r}")
+    _fraction_range(f.riemann_limiter, "features.riemann_limiter", 0.0, 10.0)
 
     # memory: refuse a dx that would not fit
     if memory_bytes is None:

@@ -122,3 +122,57 @@ def test_default_keeps_the_densities_tied_to_the_spacing_in_a_surge():
         else:
             assert p99 < bound
             assert abs(sim.stats()["centre_of_mass_drift"][1]) < 0.2 * 0.04
+
+
+def _by_particle(sim, field):
+    """A field's values in the order of the particle ids (the sort moves slots)."""
+    return field.to_numpy()[np.argsort(sim.solver.fluid.pid.to_numpy())]
+
+
+def _still_lattice(**settings):
+    """The small tank at rest with equal densities (p = 0 in the fluid) and no laminar
+    viscosity: what acts on the velocity is the dissipation alone."""
+    case = hydrostatic_case(preset="consistent", dx=0.02, t_end=0.01, **settings)
+    case.fluid.viscosity = 0.0
+    sim = ts.Simulation(case)
+    sim.solver.fluid.rho.fill(1000.0)
+    return sim
+
+
+def _acceleration_for(sim, velocity):
+    """The fluid's accelerations (by particle id) with `velocity` (by particle id) set."""
+    order = sim.solver.fluid.pid.to_numpy()
+    sim.solver.fluid.v.from_numpy(velocity[order])
+    sim.refresh()
+    return _by_particle(sim, sim.solver.fluid.acc)
+
+
+def test_reconstructed_jump_leaves_a_smooth_shear_alone():
+    # u = k (y - y0)^2: Monaghan's alpha on the plain jump is a viscosity alpha h c / 8 acting
+    # on its curvature; on the jump less the midpoint reconstruction (exact for a quadratic)
+    # it vanishes wherever grad v is exact (complete, symmetric supports)
+    worst = {}
+    for jump in ("plain", "reconstructed"):
+        sim = _still_lattice(viscosity_jump=jump, artificial_viscosity=0.1)
+        x = _by_particle(sim, sim.solver.fluid.x)
+        shear = np.column_stack([20.0 * (x[:, 1] - 0.15) ** 2, np.zeros(len(x))])
+        a = _acceleration_for(sim, shear) - _acceleration_for(sim, np.zeros_like(shear))
+        inside = interior(sim, margin=4.5 * sim.solver.h)[np.argsort(sim.solver.fluid.pid.to_numpy())]
+        assert inside.sum() > 40
+        worst[jump] = np.abs(a[inside]).max()
+    nu = 0.1 * sim.solver.h * sim.sound_speed / 8
+    assert worst["plain"] > 0.3 * nu * 40.0          # about nu d2u/dy2 = 40 nu
+    assert worst["reconstructed"] < 1e-9 * worst["plain"]
+
+
+def test_riemann_limiter_dissipates_slow_noise_at_third_order():
+    # beta = min(eta dU / c, 1): on noise far below c the pair pressure is rho eta dU^2 / 2,
+    # so the power drawn from the particles scales as |v|^3 (Monaghan's as |v|^2) and is < 0
+    sim = _still_lattice(artificial_viscosity=0.0, riemann_limiter=3.0)
+    n = sim.solver.fluid.n
+    noise = np.random.default_rng(7).normal(0.0, 0.01, (n, 2))    # m/s, c about 24 m/s
+    m = _by_particle(sim, sim.solver.fluid.mass)
+    rest = _acceleration_for(sim, np.zeros_like(noise))
+    power = [float((m[:, None] * v * (_acceleration_for(sim, v) - rest)).sum()) for v in (noise, 2 * noise)]
+    assert power[0] < 0.0
+    assert power[1] / power[0] == pytest.approx(8.0, rel=1e-6)

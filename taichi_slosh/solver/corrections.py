@@ -37,7 +37,7 @@ class GradientCorrection:
         r = ti.sqrt(r2)
         gw = kernel_gradient(x_ij, r, self.h)
         s.M += V * gw.outer_product(-x_ij)
-        if ti.static(self.terms.turbulence):
+        if ti.static(self.terms.velocity_gradient):
             s.G += V * (v_j - s.v).outer_product(gw)
         if ti.static(self.terms.density_gradient):
             s.D += V * (rho_j - s.rho) * gw
@@ -85,6 +85,8 @@ class GradientCorrection:
                 fl.support_sum[i] = s.support
             if ti.static(self.terms.density_gradient):
                 fl.grad_rho[i] = L @ s.D
+            if ti.static(self.terms.reconstructed_jump):
+                fl.grad_v[i] = s.G @ L.transpose()
             if ti.static(self.terms.turbulence):
                 S = physics.strain_rate(s.G @ L.transpose())
                 nu_t = physics.eddy_viscosity(S, self.smagorinsky, self.h)

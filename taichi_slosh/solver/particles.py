@@ -30,6 +30,8 @@ class TermSet:
     laminar_viscosity: bool      # Eq. (6) second term, off for an inviscid fluid
     density_diffusion: bool      # delta-SPH
     artificial_viscosity: bool   # Monaghan's alpha
+    riemann_dissipation: bool    # the limited Riemann-solver dissipation (Zhang, Hu & Adams 2017)
+    reconstructed_jump: bool     # the dissipation sees the velocity jump less its linear part
     motion: bool                 # tank-frame body force of a moving tank
     rotation: bool               # its rotational part
     baffles: bool                # baffle crossing check
@@ -52,6 +54,9 @@ class TermSet:
             laminar_viscosity=case.fluid.viscosity > 0,
             density_diffusion=f.density_diffusion > 0,
             artificial_viscosity=f.artificial_viscosity > 0,
+            riemann_dissipation=f.riemann_limiter > 0,
+            reconstructed_jump=f.viscosity_jump == "reconstructed"
+            and (f.artificial_viscosity > 0 or f.riemann_limiter > 0),
             motion=case.motion.moving,
             rotation=case.motion.pitch is not None,
             baffles=len(case.baffles) > 0,
@@ -63,9 +68,14 @@ class TermSet:
         return self.kgc or self.reverse_kgc or self.density_gradient
 
     @property
+    def velocity_gradient(self) -> bool:
+        """Whether grad v is computed (the eddy viscosity, the reconstructed jump)."""
+        return self.turbulence or self.reconstructed_jump
+
+    @property
     def gradients(self) -> bool:
         """Whether a step needs the gradient pass (L_i, grad v, grad rho)."""
-        return self.correction_matrix or self.turbulence
+        return self.correction_matrix or self.velocity_gradient
 
     def compiled(self) -> list[str]:
         return [f.name for f in dc_fields(self) if getattr(self, f.name)]
@@ -97,6 +107,8 @@ class FluidParticles:
             self.support_sum = ti.field(float, n)   # sum_j V_j W_ij, fluid and walls: 1 inside
         if terms.density_gradient:
             self.grad_rho = ti.Vector.field(DIM, float, n)
+        if terms.reconstructed_jump:
+            self.grad_v = ti.Matrix.field(DIM, DIM, float, n)
         if terms.turbulence:
             self.R = ti.Matrix.field(DIM, DIM, float, n)
             self.nu_t = ti.field(float, n)

@@ -14,7 +14,7 @@ ContinuityState = ti.types.struct(
 
 MomentumState = ti.types.struct(
     v=ti.types.vector(DIM, float), rho=float, p=float, L=ti.types.matrix(DIM, DIM, float),
-    R=ti.types.matrix(DIM, DIM, float), acc=ti.types.vector(DIM, float))
+    R=ti.types.matrix(DIM, DIM, float), G=ti.types.matrix(DIM, DIM, float), acc=ti.types.vector(DIM, float))
 
 
 @ti.data_oriented
@@ -29,6 +29,7 @@ class Rates:
         self.mu = case.fluid.density * case.fluid.viscosity
         self.delta = f.density_diffusion
         self.av_alpha = f.artificial_viscosity
+        self.riemann_eta = f.riemann_limiter
         self.centre = tuple(float(v) for v in case.motion.centre)
         self.continuity = _Continuity(self)
         self.momentum = _Momentum(self)
@@ -81,14 +82,18 @@ class Rates:
         for i in range(fl.n):
             x_i, v_i, rho_i = fl.x[i], fl.v[i], fl.rho[i]
             s = MomentumState(v=v_i, rho=rho_i, p=self.pressure(rho_i), L=self.centre_correction(i),
-                              R=ti.Matrix.zero(float, DIM, DIM), acc=ti.Vector.zero(float, DIM))
+                              R=ti.Matrix.zero(float, DIM, DIM), G=ti.Matrix.zero(float, DIM, DIM),
+                              acc=ti.Vector.zero(float, DIM))
             if ti.static(self.terms.turbulence):
                 s.R = fl.R[i]
+            if ti.static(self.terms.reconstructed_jump):
+                s.G = fl.grad_v[i]
             pairs.each(i, x_i, self.momentum, s)
             fl.acc[i] = s.acc + self.body_force(x_i, v_i, frame)
 
     @ti.func
-    def pair_acceleration(self, s: ti.template(), x_ij, r2, v_j, rho_j, p_j, m_j, R_j, L_j):
+    def pair_acceleration(self, s: ti.template(), x_ij, r2, v_j, jump, rho_j, p_j, m_j, R_j, L_j):
+        """`jump` is the velocity difference the dissipation acts on."""
         r = ti.sqrt(r2)
         grad_w = kernel_gradient(x_ij, r, self.h)
         grad_c = s.L @ grad_w
@@ -104,8 +109,10 @@ class Rates:
         if ti.static(self.terms.turbulence):
             acc += physics.turbulent_stress_acceleration(m_j, s.R, s.rho, R_j, rho_j, grad_c)
         if ti.static(self.terms.artificial_viscosity):
-            acc += physics.artificial_viscosity(m_j, self.av_alpha, self.c, self.h, s.rho, rho_j, x_ij, r2, v_ij,
+            acc += physics.artificial_viscosity(m_j, self.av_alpha, self.c, self.h, s.rho, rho_j, x_ij, r2, jump,
                                                 grad_w)
+        if ti.static(self.terms.riemann_dissipation):
+            acc += physics.riemann_dissipation(m_j, self.riemann_eta, self.c, s.rho, rho_j, x_ij, r, jump, grad_w)
         return acc
 
 
@@ -155,12 +162,18 @@ class _Momentum(_RateTask):
         L_j = ti.Matrix.identity(float, DIM)
         if ti.static(rt.terms.reverse_kgc):
             L_j = fl.L[j]
-        s.acc += rt.pair_acceleration(s, x_ij, r2, fl.v[j], rho_j, rt.pressure(rho_j), fl.mass[j], R_j, L_j)
+        v_j = fl.v[j]
+        jump = s.v - v_j
+        if ti.static(rt.terms.reconstructed_jump):
+            # the jump between the two sides' linear reconstructions at the midpoint
+            # (v_j = v_i - G x_ij on a linear field), so waves see almost no dissipation
+            jump -= 0.5 * (s.G + fl.grad_v[j]) @ x_ij
+        s.acc += rt.pair_acceleration(s, x_ij, r2, v_j, jump, rho_j, rt.pressure(rho_j), fl.mass[j], R_j, L_j)
 
     @ti.func
     def virtual(self, i, b, x_ib, r2, s: ti.template()):
         rt, w = self.rates, self.rates.walls
         # a wall carries the stress of the fluid beside it (zero normal gradient)
         # ... and its correction: L_b = L_i (an identity there would leave p_i (L_i - I) sum grad W)
-        s.acc += rt.pair_acceleration(s, x_ib, r2, w.v[b], w.rho[b], w.p[b], w.mass[b], s.R, s.L)
+        s.acc += rt.pair_acceleration(s, x_ib, r2, w.v[b], s.v - w.v[b], w.rho[b], w.p[b], w.mass[b], s.R, s.L)
         s.acc += w.repulsion(b, x_ib, ti.sqrt(r2))

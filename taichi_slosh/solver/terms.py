@@ -59,6 +59,20 @@ def artificial_viscosity(m_j, alpha, c, h, rho_i, rho_j, x_ij, r2, v_ij, grad_w)
 
 
 @ti.func
+def riemann_dissipation(m_j, eta, c, rho_i, rho_j, x_ij, r, jump, grad_w):
+    """The dissipative part of the Riemann pressure p* (Zhang, Hu & Adams 2017):
+    p_d = rho_bar c beta dU / 2 with the low-dissipation limiter beta = min(eta dU / c, 1),
+    dU = -(v_ij . e_ij) > 0 on approaching pairs only; its share of -2 m_j p* / (rho_i rho_j) grad W."""
+    acc = ti.Vector.zero(float, DIM)
+    approach = -jump.dot(x_ij) / r
+    if approach > 0.0:
+        beta = ti.min(eta * approach / c, 1.0)
+        p_d = 0.25 * (rho_i + rho_j) * c * beta * approach
+        acc = -2.0 * m_j * p_d / (rho_i * rho_j) * grad_w
+    return acc
+
+
+@ti.func
 def density_diffusion(delta, h, c, V_j, rho_i, rho_j, hydrostatic_jump, x_ij, r2, grad_w):
     """delta-SPH (Molteni & Colagrossi 2009) on the dynamic density: the hydrostatic
     difference rho0 g.(x_j - x_i)/c^2 is taken out so a still tank stays still
