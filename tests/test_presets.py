@@ -54,3 +54,17 @@ def test_mls_walls_reproduce_a_linear_density(interpolation):
         assert err < 1e-9
     else:
         assert err > 1e-5
+
+
+def test_mls_walls_hold_a_surging_tank():
+    # MLS velocities mirrored into the wall threw a particle through the left wall at 0.11 s
+    # of this run (the surface corner's one-sided support); now the fit gives the pressure only
+    case = surge_case(dx=0.04, t_end=0.4)
+    case.features.interpolation = "mls"
+    sim = ts.Simulation(case)
+    sim.run()
+    x = sim.positions()
+    assert sim.t >= 0.4 - 1e-9
+    assert (x[:, 0] > 0).all() and (x[:, 0] < case.tank.length).all() and (x[:, 1] > 0).all()
+    t, p = sim.probe("wall")
+    assert np.all(np.isfinite(p)) and p.max() < 2 * 1000.0 * 9.81 * 0.3

@@ -117,6 +117,7 @@ WallSums = ti.types.struct(
     moment=ti.types.matrix(3, 3, float),   # MLS: sum V W P P^T with P = (1, x_j - x_b); Shepard: [0, 0] only
     rhs=ti.types.matrix(3, 3, float),      # sum V W P q^T, q = (scalar, v_x, v_y)
     body_force=ti.types.vector(DIM, float),  # at the virtual particle, for the Adami term
+    low=float, high=float,                 # MLS: the range of the scalar seen, for its bound
 )
 
 
@@ -191,7 +192,7 @@ class CoupledWalls:
     def _interpolate(self, pairs: ti.template(), frame, b, ghost: ti.template()):
         xb = self.x[b]
         sums = WallSums(moment=ti.Matrix.zero(float, 3, 3), rhs=ti.Matrix.zero(float, 3, 3),
-                        body_force=frame.gravity)
+                        body_force=frame.gravity, low=1e300, high=-1e300)
         if ti.static(self.terms.rotation):
             sums.body_force = rotating_frame_acceleration(xb, ti.Vector.zero(float, DIM),
                                                           ti.Vector(self.centre), frame)
@@ -206,8 +207,17 @@ class CoupledWalls:
             if ti.static(self.terms.mls_walls):
                 moment = sums.moment
                 if ti.abs(moment.determinant()) > 1e-6 * moment[0, 0] ** 3 * self.h**4:
-                    coeff = moment.inverse() @ sums.rhs
-                    value = ti.Vector([coeff[0, 0], coeff[0, 1], coeff[0, 2]])
+                    # the pressure (or density) only: a velocity extrapolated to the wall row
+                    # and then mirrored is no no-slip image (the slope keeps its sign, -v(-d)
+                    # instead of -v(+d)), and it threw a particle through the wall within
+                    # 0.11 s of surge_t13; velocities keep Eq. (30)'s Shepard mirror
+                    # and a bound: the fit extrapolates from a one-sided support, and where
+                    # that is a sliver (a wall particle at the free surface or in a corner) its
+                    # slope is noise; a linear field's value at the wall rows lies within one
+                    # range of the data beyond that data
+                    spread = sums.high - sums.low
+                    value[0] = ti.min(ti.max((moment.inverse() @ sums.rhs)[0, 0], sums.low - spread),
+                                      sums.high + spread)
             scalar = value[0]
             p = 0.0
             if ti.static(self.terms.wall_hydrostatic):
@@ -241,6 +251,8 @@ class CoupledWalls:
         if ti.static(self.terms.mls_walls):
             sums.moment += wv * P.outer_product(P)
             sums.rhs += wv * P.outer_product(q)
+            sums.low = ti.min(sums.low, scalar)
+            sums.high = ti.max(sums.high, scalar)
         else:
             sums.moment[0, 0] += wv
             for c in ti.static(range(3)):
