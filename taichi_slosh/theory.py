@@ -105,8 +105,10 @@ def fitted_wave(t, eta, guess):
     w0 = 2 * np.pi / guess
     best = min((residual(g, w), g, w) for g in np.linspace(-1.0, 2.0, 31)
                for w in np.linspace(0.7, 1.3, 601) * w0)
-    _, g, w = best
-    best = min((residual(gg, w), gg, w) for gg in np.linspace(g - 0.1, g + 0.1, 41))
+    for span in (0.1, 0.01):   # refine both on finer grids: the scan's w step is 0.1% of w0
+        _, g, w = best
+        best = min((residual(gg, ww), gg, ww) for gg in np.linspace(g - span, g + span, 21)
+                   for ww in w * np.linspace(1 - span / 50, 1 + span / 50, 21))
     return 2 * np.pi / best[2], best[1]
 
 

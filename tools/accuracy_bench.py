@@ -269,6 +269,18 @@ def self_convergence(rows, problem, out):
     return result
 
 
+def refit(row, out):
+    """A free-mode row with its period error and nu_num fitted again from its saved gauge
+    history (the fit was refined after some rows were measured)."""
+    history = gauge_history(out, row["problem"], row["preset"], row["n_depth"])
+    if row["problem"] != "free_mode" or history is None or row["status"] != "ok":
+        return row
+    case = PROBLEMS["free_mode"](row["n_depth"])[0]
+    expected = 2 * math.pi / natural_frequency(case.tank.length, case.fluid_blocks[0].height)
+    period, decay = fitted_wave(*history, expected)
+    return dict(row, error=abs(period / expected - 1), nu_num=numerical_viscosity(decay, case.tank.length))
+
+
 def derived_rows(row):
     """Rows of the problems measured from another problem's runs (wave_decay from free_mode)."""
     if row["problem"] == "free_mode":
@@ -445,10 +457,14 @@ def main(argv=None):
     p.add_argument("--resolutions", type=int, nargs="*", help="particles across the depth (overrides the sweep)")
     p.add_argument("--out", default="docs/bench")
     p.add_argument("--replot", action="store_true", help="only redo the tables and plots from OUT/accuracy.json")
+    p.add_argument("--refit", action="store_true",
+                   help="with --replot: fit the free-mode period and decay again from OUT/series")
     args = p.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     if args.replot:
         rows = [r for r in load_rows(os.path.join(args.out, "accuracy.json")) if r["problem"] in PROBLEMS]
+        if args.refit:
+            rows = [refit(r, args.out) for r in rows]
         save(rows + [d for r in rows for d in derived_rows(r)], args.out)
         return
     variants = [(preset, {}) for preset in args.presets]
