@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .settings import Case, Harmonic
+from .settings import Case, Harmonic, HarmonicSum, MotionTable
 
 
 @dataclass(frozen=True)
@@ -23,19 +23,32 @@ class Kinematics:
     angular_acceleration: float = 0.0   # theta'', rad/s^2
 
 
-def _harmonic(h: Harmonic | None, t: float) -> tuple[float, float, float]:
+def _harmonic(h: Harmonic, t: float) -> tuple[float, float, float]:
     """value, first and second derivative of amplitude sin(2 pi t / period + phase)."""
-    if h is None:
-        return 0.0, 0.0, 0.0
     w = 2.0 * math.pi / h.period
     phase = w * t + h.phase
     return (h.amplitude * math.sin(phase), h.amplitude * w * math.cos(phase),
             -h.amplitude * w * w * math.sin(phase))
 
 
+def axis_motion(m, t: float) -> tuple[float, float, float]:
+    """value, first and second derivative at t of one axis of [motion]: none, a harmonic,
+    a sum of harmonics, or a measured record (its spline's own derivatives)."""
+    if m is None:
+        return 0.0, 0.0, 0.0
+    if isinstance(m, HarmonicSum):
+        parts = [_harmonic(h, t) for h in m.harmonics]
+        return tuple(math.fsum(p[k] for p in parts) for k in range(3))
+    if isinstance(m, MotionTable):
+        from .motion_table import spline_of
+        spline = spline_of(m)
+        return spline(t), spline(t, 1), spline(t, 2)
+    return _harmonic(m, t)
+
+
 def kinematics(case: Case, t: float) -> Kinematics:
-    s, _, sdd = _harmonic(case.motion.surge, t)
-    a, ad, add = _harmonic(case.motion.pitch, t)
+    s, _, sdd = axis_motion(case.motion.surge, t)
+    a, ad, add = axis_motion(case.motion.pitch, t)
     return Kinematics(s, sdd, a, ad, add)
 
 

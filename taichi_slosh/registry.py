@@ -54,4 +54,4 @@ def load_case(name_or_path: str | os.PathLike) -> Case:
             data = tomllib.load(f)
     except tomllib.TOMLDecodeError as err:
         raise CaseError(f"case file {path}: not valid TOML ({err})")
-    return case_from_dict(data, name=path.stem)
+    return case_from_dict(data, name=path.stem, base_dir=str(path.resolve().parent))

@@ -56,7 +56,61 @@ class Harmonic:
 
 
 @dataclass
+class HarmonicSum:
+    """value(t) = the sum of the harmonics' values: [[motion.surge]] tables in a case file."""
+    harmonics: list
+
+    @property
+    def amplitude(self) -> float:
+        """A bound on |value|."""
+        return sum(abs(h.amplitude) for h in self.harmonics)
+
+    @property
+    def period(self) -> float:
+        return _bounding_period(self.amplitude,
+                                sum(abs(h.amplitude) * 2 * math.pi / h.period for h in self.harmonics),
+                                sum(abs(h.amplitude) * (2 * math.pi / h.period) ** 2 for h in self.harmonics))
+
+
+@dataclass
+class MotionTable:
+    """A measured motion: column `column` of the CSV file `file` against column `time` (s),
+    a cubic smoothing spline (motion_table.py). Surge in m; pitch in degrees in the file
+    (angle=True), radians once read."""
+    file: str
+    column: str
+    time: str = "t"
+    smoothing_period: float = 0.0    # s; 0: the spline interpolates the samples
+    angle: bool = False
+
+    def _peaks(self):
+        from .motion_table import spline_of
+        return spline_of(self).peaks()
+
+    @property
+    def amplitude(self) -> float:
+        """The largest |value| of the record."""
+        return self._peaks()[0]
+
+    @property
+    def period(self) -> float:
+        return _bounding_period(*self._peaks())
+
+
+def _bounding_period(amplitude: float, speed: float, acceleration: float) -> float:
+    """The period of the harmonic with this amplitude whose peak speed and acceleration
+    are at least the motion's: what Eq. (9)'s sound speed and the frame's view box read
+    as `amplitude` and `period` of any motion."""
+    if amplitude <= 0:
+        return math.inf
+    w = max(speed / amplitude, math.sqrt(acceleration / amplitude))
+    return 2 * math.pi / w if w > 0 else math.inf
+
+
+@dataclass
 class Motion:
+    # each axis: a Harmonic, a HarmonicSum or a MotionTable; amplitude and period of any
+    # of them bound its value, speed and acceleration (see _bounding_period)
     surge: Optional[Harmonic] = None  # m, horizontal in the lab
     pitch: Optional[Harmonic] = None  # rad, counter-clockwise
     centre: tuple = (0.0, 0.0)        # rotation centre in the tank frame, m
@@ -221,13 +275,53 @@ def _harmonic(table: dict, where: str, angle: bool) -> Harmonic:
     return _take(t, Harmonic, where)
 
 
+MOTION_TABLE_KEYS = ("file", "column", "time", "smoothing_period")
+
+
+def _motion_axis(value, where: str, angle: bool, base_dir: str):
+    """A [motion.surge] / [motion.pitch] table: a harmonic, a list of them ([[motion.surge]])
+    or a measured record (file = "...csv")."""
+    if isinstance(value, list):
+        if not value:
+            raise CaseError(f"{where}: an empty list of harmonics")
+        return HarmonicSum([_harmonic(h, f"{where}[{k}]", angle) for k, h in enumerate(value)])
+    if isinstance(value, dict) and "file" in value:
+        for key in value:
+            if key not in MOTION_TABLE_KEYS:
+                raise CaseError(f"{where}.{key}: unknown field for a measured motion (known: {', '.join(MOTION_TABLE_KEYS)})")
+        if not isinstance(value["file"], str):
+            raise CaseError(f"{where}.file: expected a path to a CSV file")
+        path = os.path.abspath(os.path.join(base_dir, os.path.expanduser(value["file"])))
+        table = dict(value, file=path)
+        table.setdefault("column", "pitch" if angle else "surge")
+        return MotionTable(angle=angle, **table)
+    if not isinstance(value, dict):
+        raise CaseError(f"{where}: expected a table (a harmonic or file = ...) or a list of harmonics")
+    return _harmonic(value, where, angle)
+
+
+def motion_from_record(d: dict) -> Motion:
+    """The Motion of a dataclasses.asdict(Motion) record, exactly (no degree round trip, so a
+    resumed run steps with the very same numbers)."""
+    def axis(h):
+        if h is None:
+            return None
+        if "harmonics" in h:
+            return HarmonicSum([Harmonic(**x) for x in h["harmonics"]])
+        if "file" in h:
+            return MotionTable(**h)
+        return Harmonic(**h)
+    return Motion(surge=axis(d.get("surge")), pitch=axis(d.get("pitch")), centre=tuple(d["centre"]))
+
+
 def _number(value, where: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise CaseError(f"{where}: expected a number, got {value!r}")
     return float(value)
 
 
-def case_from_dict(data: dict, name: str = "case") -> Case:
+def case_from_dict(data: dict, name: str = "case", base_dir: str = ".") -> Case:
+    """A Case from a case file's tables; motion files are found relative to `base_dir`."""
     data = dict(data)
     known = {"name", "description", "tank", "fluid", "fluid_block", "baffle", "motion",
              "probe", "numerics", "features"}
@@ -241,10 +335,8 @@ def case_from_dict(data: dict, name: str = "case") -> Case:
     motion_table = dict(data.get("motion", {}))
     motion = Motion()
     for key, value in motion_table.items():
-        if key == "surge":
-            motion.surge = _harmonic(value, "motion.surge", angle=False)
-        elif key == "pitch":
-            motion.pitch = _harmonic(value, "motion.pitch", angle=True)
+        if key in ("surge", "pitch"):
+            setattr(motion, key, _motion_axis(value, f"motion.{key}", key == "pitch", base_dir))
         elif key == "centre":
             if not (isinstance(value, (list, tuple)) and len(value) == 2):
                 raise CaseError("motion.centre: expected [x, y] in metres")
@@ -355,6 +447,40 @@ def _fraction_range(value, where, lo, hi):
            f"{where}: must lie in [{lo}, {hi}], got {value!r}")
 
 
+def _validate_motion_axis(m, where: str, key: str, L: float, t_end: float) -> None:
+    if m is None:
+        return
+    if isinstance(m, HarmonicSum):
+        for k, h in enumerate(m.harmonics):
+            _validate_harmonic(h, f"{where}[{k}]", key, L)
+        bound = m.amplitude
+        where = f"{where}[*]"
+    elif isinstance(m, MotionTable):
+        from .motion_table import check_table
+        check_table(m, where, t_end)
+        bound = m.amplitude
+        where = f"{where}.file"
+    else:
+        _validate_harmonic(m, where, key, L)
+        return
+    # the peak of a sum or a record within the limits of one harmonic's amplitude
+    if key == "pitch":
+        _check(bound <= math.radians(45), f"{where}: the pitch reaches {math.degrees(bound):.3g} degrees; "
+               f"must stay within [-45, 45]")
+    else:
+        _check(bound <= 10 * L, f"{where}: the surge reaches {bound:.3g} m; must stay within [-{10 * L}, {10 * L}] m")
+
+
+def _validate_harmonic(h: Harmonic, where: str, key: str, L: float) -> None:
+    _positive(h.period, f"{where}.period", "s")
+    _check(isinstance(h.amplitude, (int, float)) and math.isfinite(h.amplitude), f"{where}.amplitude: must be finite")
+    if key == "pitch":
+        _check(abs(h.amplitude) <= math.radians(45),
+               f"{where}.amplitude_deg: must lie in [-45, 45] degrees, got {math.degrees(h.amplitude):.3g}")
+    else:
+        _check(abs(h.amplitude) <= 10 * L, f"{where}.amplitude: must lie in [-{10 * L}, {10 * L}] m")
+
+
 def estimate_particles(case: Case) -> int:
     dx = case.numerics.dx
     fluid = sum(b.height * (block_x_max(b, case.tank) - b.x_min) for b in case.fluid_blocks) / dx**2
@@ -415,16 +541,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
         _check(b.thickness / 2 < b.x < L - b.thickness / 2,
                f"{where}.x: must lie inside the tank, in ({b.thickness / 2}, {L - b.thickness / 2}) m, got {b.x}")
         _check(b.height <= H, f"{where}.height: must lie in (0, tank.height = {H}] m, got {b.height}")
-    for key, h in (("surge", case.motion.surge), ("pitch", case.motion.pitch)):
-        if h is None:
-            continue
-        _positive(h.period, f"motion.{key}.period", "s")
-        _check(math.isfinite(h.amplitude), f"motion.{key}.amplitude: must be finite")
-        if key == "pitch":
-            _check(abs(h.amplitude) <= math.radians(45),
-                   f"motion.pitch.amplitude_deg: must lie in [-45, 45] degrees, got {math.degrees(h.amplitude):.3g}")
-        else:
-            _check(abs(h.amplitude) <= 10 * L, f"motion.surge.amplitude: must lie in [-{10 * L}, {10 * L}] m")
+    for key in ("surge", "pitch"):
+        _validate_motion_axis(getattr(case.motion, key), f"motion.{key}", key, L, n.t_end)
     names = set()
     for i, p in enumerate(case.probes):
         where = f"probe[{i}]"

@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from .settings import Case, block_x_max
+from .settings import Case, Harmonic, block_x_max
 
 MODES = 99  # odd modes 1, 3, ..., MODES
 
@@ -79,6 +79,8 @@ def wave_elevation(case: Case, x: float, t) -> np.ndarray | None:
         return b.wave_amplitude * math.cos(n * math.pi * x / L) * np.cos(w * t)
     if b.wave_amplitude != 0.0:
         return None
+    if not all(isinstance(h, (Harmonic, type(None))) for h in (m.surge, m.pitch)):
+        return None   # a sum of harmonics or a measured motion: no closed form here
     if m.surge is not None and m.pitch is None:
         s = m.surge
         return surge_elevation(L, h, s.amplitude, s.period, s.phase, x, t, g)
