@@ -50,9 +50,9 @@ def test_cli_writes_results_and_plot(tmp_path):
         assert np.all(np.abs(v) < 0.01)                 # m, a 5 mm wave
         assert f.attrs["status"] == "finished"
         assert "numerics" in f.attrs["case"] and f.attrs["version"]
-        snaps = sorted(f["snapshots"])
-        assert len(snaps) >= 1
-        p = f["snapshots"][snaps[-1]]["pressure"][:]
+        snaps = f["snapshots"]
+        assert len(snaps["t"]) >= 1 and snaps["position"].shape[0] == len(snaps["t"])
+        p = snaps["pressure"][-1]
         assert p.max() == pytest.approx(1000 * 9.81 * 0.2, rel=0.15)   # Pa, bottom of 0.2 m
         assert f["walls/position"].shape[1] == 2
 

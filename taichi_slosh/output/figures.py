@@ -23,7 +23,7 @@ import numpy as np
 
 from ..probe_kinds import KINDS
 from ..theory import wave_elevation
-from .results import case_from_json
+from .results import case_from_json, open_results, read_snapshots
 
 FLUID_COLOUR = "#2868cd"
 WALL_COLOUR = "#969696"
@@ -40,9 +40,8 @@ class _Snapshot:
 
 
 def _read(path):
-    import h5py
     out = {"probes": [], "snapshots": [], "walls": None, "wall_kind": None, "case": None}
-    with h5py.File(path, "r") as f:
+    with open_results(path) as f:
         if "case" in f.attrs:
             try:
                 out["case"] = case_from_json(f.attrs["case"])
@@ -55,13 +54,10 @@ def _read(path):
                 out["probes"].append(dict(name=name, kind=kind,
                                           x=float(g.attrs.get("x", np.nan)), y=float(g.attrs.get("y", np.nan)),
                                           t=np.asarray(g["t"][()], float), value=np.asarray(g["value"][()], float)))
-        if "snapshots" in f:
-            for key in sorted(f["snapshots"]):
-                g = f["snapshots"][key]
-                def get(name):
-                    return np.asarray(g[name][()], float) if name in g else None
-                out["snapshots"].append(_Snapshot(float(g.attrs["t"]), get("position"),
-                                                  get("velocity"), get("pressure")))
+        for s in read_snapshots(f):
+            def get(name):
+                return np.asarray(s[name], float) if name in s else None
+            out["snapshots"].append(_Snapshot(s["t"], get("position"), get("velocity"), get("pressure")))
         if "walls" in f and "position" in f["walls"]:
             out["walls"] = np.asarray(f["walls"]["position"][()], float)
             if "kind" in f["walls"]:

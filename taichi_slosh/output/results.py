@@ -1,12 +1,19 @@
-"""results.h5: written as the run goes, readable after Ctrl-C or a crash.
+"""results.h5: written as the run goes, readable while it runs and after Ctrl-C or a crash.
 
 Layout (SI units):
     /probes/<name>/t, /probes/<name>/value    attrs kind, x, y, unit
-    /snapshots/<00000>/position, velocity, pressure, density, particle_id   attr t
+    /snapshots/t                              (S,) snapshot times
+    /snapshots/position, velocity             (S, N, 2) fluid particles in initial order
+    /snapshots/pressure, density              (S, N); eddy_viscosity too with turbulence
     /walls/position, /walls/kind              virtual particles (0 repulsive, 1 ghost)
     root attrs: case (JSON), version, frame ("tank": positions and velocities are in the
                 tank frame, velocities relative to the tank), status, stats (JSON)
-Every write is followed by a flush, so a killed run leaves everything up to its last output.
+
+The file is in single-writer / multiple-reader (SWMR) mode while the run writes it: every
+dataset exists from the start and only grows, and each write is flushed. Read it with
+`open_results(path)` (h5py.File(path, "r", swmr=True)); a reader that keeps the file open
+calls `dataset.refresh()` to see new samples. A plain h5py.File(path, "r") only opens a
+run that has closed it (finished, stopped or unstable), not a running or killed one.
 """
 from __future__ import annotations
 
@@ -18,7 +25,7 @@ import numpy as np
 
 from .. import __version__
 from ..probe_kinds import KINDS
-from ..settings import Case, case_from_dict
+from ..settings import Case, case_from_dict, motion_from_record
 
 
 def case_to_json(case: Case) -> str:
@@ -34,31 +41,76 @@ def case_from_json(text: str) -> Case:
         "fluid": d["fluid"], "numerics": d["numerics"],
         "features": {k: v for k, v in d["features"].items()},
     }
-    motion = {"centre": d["motion"]["centre"]}
-    for key in ("surge", "pitch"):
-        h = d["motion"].get(key)
-        if h is not None:
-            h = dict(h)
-            if key == "pitch":
-                h["amplitude_deg"] = np.degrees(h.pop("amplitude"))
-            h["phase_deg"] = np.degrees(h.pop("phase"))
-            motion[key] = h
-    data["motion"] = motion
-    return case_from_dict(data, name=d["name"])
+    case = case_from_dict(data, name=d["name"])
+    case.motion = motion_from_record(d["motion"])
+    return case
+
+
+def open_results(path) -> h5py.File:
+    """Open a results file for reading, also while a run writes it (SWMR) or after it was
+    killed; files written before SWMR open the plain way."""
+    try:
+        return h5py.File(path, "r", libver="latest", swmr=True)
+    except OSError:
+        return h5py.File(path, "r")
+
+
+def read_snapshots(f: h5py.File) -> list[dict]:
+    """Every snapshot as a dict of numpy arrays with its time "t", in time order. Reads the
+    stacked layout above and the older one group per snapshot (/snapshots/00000/...)."""
+    if "snapshots" not in f:
+        return []
+    g = f["snapshots"]
+    if "t" in g and isinstance(g["t"], h5py.Dataset):
+        if f.swmr_mode:
+            for ds in g.values():
+                ds.refresh()
+        count = len(g["t"])
+        names = [k for k in g if k != "t"]
+        out = [dict(t=float(g["t"][k]), **{n: np.asarray(g[n][k]) for n in names if len(g[n]) > k})
+               for k in range(count)]
+    else:
+        out = [dict(t=float(s.attrs["t"]), **{n: np.asarray(s[n][()]) for n in s}) for s in g.values()]
+    return sorted(out, key=lambda s: s["t"])
+
+
+def _grow(group, name, tail=(), dtype="f8", data=None):
+    """An extendible dataset of rows of shape `tail`, optionally holding `data` already."""
+    rows = max(1, (1 << 16) // max(1, int(np.prod(tail, dtype=np.int64)) * 8))   # about 64 KiB chunks
+    ds = group.create_dataset(name, shape=(0, *tail), maxshape=(None, *tail), dtype=dtype,
+                              chunks=(rows, *tail))
+    if data is not None and len(data):
+        ds.resize(len(data), axis=0)
+        ds[:] = data
+    return ds
 
 
 class ResultsWriter:
-    """A Simulation listener: sim.listeners.append(writer)."""
+    """A Simulation listener: sim.listeners.append(writer).
 
-    def __init__(self, path, sim, solver_settings: dict | None = None):
+    append=True continues a file that `truncated_copy` prepared for a resumed run: its
+    probe and snapshot datasets hold what the checkpoint had, and new samples follow."""
+
+    def __init__(self, path, sim, solver_settings: dict | None = None, append: bool = False):
         self.path = path
-        self.file = h5py.File(path, "w")
+        if append:
+            self.file = h5py.File(path, "r+", libver="latest")
+        else:
+            self.file = h5py.File(path, "w", libver="latest")
+            self._create(sim, solver_settings)
+        f = self.file
+        f.attrs["status"] = "running"
+        self.written = {p.name: len(f["probes"][p.name]["t"]) for p in sim.case.probes}
+        self.snapshots = f["snapshots"]
+        f.swmr_mode = True          # from here on, no new objects or attributes
+        f.flush()
+
+    def _create(self, sim, solver_settings):
         f = self.file
         f.attrs["case"] = case_to_json(sim.case)
         f.attrs["version"] = __version__
         f.attrs["frame"] = "tank"
         f.attrs["solver"] = json.dumps(solver_settings or {})
-        f.attrs["status"] = "running"
         walls, kind = sim.wall_positions()
         g = f.create_group("walls")
         g["position"] = walls
@@ -69,10 +121,11 @@ class ResultsWriter:
             kind = KINDS[p.kind]
             grp.attrs.update(kind=p.kind, x=p.x, y=p.y, unit=kind.unit, quantity=kind.quantity)
             for name in ("t", "value"):
-                grp.create_dataset(name, shape=(0,), maxshape=(None,), dtype="f8", chunks=(1024,))
-        self.snapshots = f.create_group("snapshots")
-        self.written = {p.name: 0 for p in sim.case.probes}
-        f.flush()
+                _grow(grp, name)
+        snaps = f.create_group("snapshots")
+        _grow(snaps, "t")
+        for name, a in sim.snapshot_arrays().items():
+            _grow(snaps, name, a.shape, a.dtype)
 
     def __call__(self, sim, event: str):
         if self.file is None:
@@ -88,19 +141,53 @@ class ResultsWriter:
                         grp[key][k:n] = np.asarray(data[k:n])
                     self.written[name] = n
         elif event == "snapshot":
-            g = self.snapshots.create_group(f"{len(self.snapshots):05d}")
-            g.attrs["t"] = sim.t
-            g["position"] = sim.positions()
-            g["velocity"] = sim.velocities()
-            g["pressure"] = sim.pressures()
-            g["density"] = sim.densities()
+            k = len(self.snapshots["t"])
+            for name, a in (("t", sim.t), *sim.snapshot_arrays().items()):
+                ds = self.snapshots[name]
+                ds.resize(k + 1, axis=0)
+                ds[k] = a
         self.file.flush()
 
+    @property
+    def snapshot_count(self) -> int:
+        return len(self.snapshots["t"])
+
     def close(self, status: str, stats: dict | None = None):
+        """Close the SWMR file, then reopen it to record the status (SWMR writes no attributes)."""
         if self.file is None:
             return
-        self.file.attrs["status"] = status
-        if stats is not None:
-            self.file.attrs["stats"] = json.dumps(stats, default=float)
         self.file.close()
         self.file = None
+        with h5py.File(self.path, "r+", libver="latest") as f:
+            f.attrs["status"] = status
+            if stats is not None:
+                f.attrs["stats"] = json.dumps(stats, default=float)
+
+
+def truncated_copy(src, dst, probe_counts: dict, snapshot_count: int) -> None:
+    """Copy results file `src` into `dst` keeping the first probe_counts[name] samples of each
+    probe and the first `snapshot_count` snapshots: what a checkpoint had written. Copying
+    (not truncating in place) also opens a file whose writer was killed, which h5py can only
+    read."""
+    with open_results(src) as f, h5py.File(dst, "w", libver="latest") as out:
+        out.attrs.update(dict(f.attrs))
+        f.copy(f["walls"], out, "walls")
+        probes = out.create_group("probes")
+        for name, n in probe_counts.items():
+            g = f["probes"][name]
+            grp = probes.create_group(name)
+            grp.attrs.update(dict(g.attrs))
+            for key in ("t", "value"):
+                if f.swmr_mode:
+                    g[key].refresh()
+                if len(g[key]) < n:
+                    raise ValueError(f"{src}: probe {name} has {len(g[key])} samples, the checkpoint {n}")
+                _grow(grp, key, data=g[key][:n])
+        snaps = out.create_group("snapshots")
+        for name, ds in f["snapshots"].items():
+            if f.swmr_mode:
+                ds.refresh()
+            new = _grow(snaps, name, ds.shape[1:], ds.dtype)
+            new.resize(snapshot_count, axis=0)
+            for k in range(snapshot_count):   # one snapshot at a time: they can be large
+                new[k] = ds[k]
