@@ -20,6 +20,26 @@ from .eos import gauge_pressure
 from .runtime import init_taichi
 from .settings import Case, validate
 
+def solver_fields(root) -> dict:
+    """Every Taichi field reachable from the solver's attributes, by its shortest attribute
+    path ("fluid.x", "walls.rho", "fluid_grid.order"): found, not listed, so a field a new
+    scheme adds is in the checkpoint too."""
+    import taichi as ti
+    found, seen, queue = {}, {id(root)}, [("", root)]
+    while queue:
+        prefix, obj = queue.pop(0)
+        for key, value in sorted(vars(obj).items()):
+            if id(value) in seen:
+                continue
+            seen.add(id(value))
+            path = f"{prefix}{key}"
+            if isinstance(value, ti.Field):
+                found[path] = value
+            elif type(value).__module__.startswith("taichi_slosh.") and hasattr(value, "__dict__"):
+                queue.append((path + ".", value))
+    return found
+
+
 class SimulationUnstable(RuntimeError):
     """The state turned non-finite or a particle left the fluid's domain."""
 
@@ -55,7 +75,9 @@ class Simulation:
     def _advance(self, dt: float, shepard: bool) -> None:
         from .solver.frame import frame_at
         from .solver.status import StepStatus
-        self.status = StepStatus.from_vector(self.solver.advance(dt, *frame_at(self.case, self.t), int(shepard)))
+        vector = self.solver.advance(dt, *frame_at(self.case, self.t), int(shepard))
+        self._status_vector = [float(vector[k]) for k in range(len(vector))]
+        self.status = StepStatus.from_vector(self._status_vector)
         self._check()
         self.dt = self._next_dt()
 
@@ -157,6 +179,60 @@ class Simulation:
 
     def masses(self) -> np.ndarray:
         return self._by_id(self.solver.fluid.mass)
+
+    def eddy_viscosities(self) -> Optional[np.ndarray]:
+        """RANS eddy viscosity nu_t, m^2/s, where turbulence is on; None otherwise."""
+        return self._by_id(self.solver.fluid.nu_t) if self.solver.terms.turbulence else None
+
+    def snapshot_arrays(self) -> dict:
+        """What a particle snapshot holds, by name, in initial order (the outputs write these)."""
+        out = {"position": self.positions(), "velocity": self.velocities(),
+               "pressure": self.pressures(), "density": self.densities()}
+        nu_t = self.eddy_viscosities()
+        if nu_t is not None:
+            out["eddy_viscosity"] = nu_t
+        return out
+
+    def wall_values(self) -> tuple[np.ndarray, np.ndarray]:
+        """Virtual particle pressures (Pa) and densities of the last step, in wall_positions order."""
+        return self.solver.walls.p.to_numpy(), self.solver.walls.rho.to_numpy()
+
+    # ------------------------------------------------------------------ checkpoint state
+    # Python-side numbers a step reads or a later output needs; with the solver's fields
+    # they are the whole state (checkpoint.py writes them)
+    STATE = ("t", "steps", "dt", "wall_time", "_next_probe", "_next_snapshot")
+
+    def state(self) -> tuple[dict, dict]:
+        """(numbers, arrays): the STATE numbers, the last step's status vector, the centre of
+        mass at t = 0, and every Taichi field of the solver by its attribute path, exactly as
+        stored (particles in their current cell order, so the next sort and every sum repeat
+        bit for bit)."""
+        numbers = {k: getattr(self, k) for k in self.STATE}
+        arrays = {name: f.to_numpy() for name, f in solver_fields(self.solver).items()}
+        arrays["_status"] = np.asarray(self._status_vector, dtype=np.float64)
+        arrays["_centre0"] = np.asarray(self._centre0)
+        return numbers, arrays
+
+    def restore(self, numbers: dict, arrays: dict, series: dict) -> None:
+        """Set the state that `state` returned (of a Simulation of the same case) and the
+        probe series so far; the next step continues the run as if it had never stopped."""
+        from .solver.status import StepStatus
+        fields = solver_fields(self.solver)
+        missing = set(fields) - set(arrays)
+        if missing:
+            raise ValueError(f"checkpoint: no data for solver field(s) {', '.join(sorted(missing))}")
+        for name, f in fields.items():
+            a, expected = arrays[name], f.to_numpy()
+            if a.shape != expected.shape or a.dtype != expected.dtype:
+                raise ValueError(f"checkpoint: field {name} is {a.dtype}{list(a.shape)}, the solver's "
+                                 f"{expected.dtype}{list(expected.shape)} (another case or precision?)")
+            f.from_numpy(a)
+        for k in self.STATE:
+            setattr(self, k, type(getattr(self, k))(numbers[k]))
+        self._status_vector = [float(v) for v in arrays["_status"]]
+        self.status = StepStatus.from_vector(self._status_vector)
+        self._centre0 = np.asarray(arrays["_centre0"])
+        self.series = {name: (list(t), list(v)) for name, (t, v) in series.items()}
 
     def wall_positions(self) -> tuple[np.ndarray, np.ndarray]:
         """Virtual particle positions (M, 2) and kinds (0 repulsive, 1 ghost)."""
