@@ -1,4 +1,4 @@
-"""python -m taichi_slosh CASE [options] | list | plot DIR
+"""python -m taichi_slosh CASE [options] | list | plot DIR | resume DIR
 
 Exit codes: 0 done, 2 bad input (before any compilation), 3 unstable run (what was written
 stays readable), 130 interrupted (likewise).
@@ -6,11 +6,9 @@ stays readable), 130 interrupted (likewise).
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import sys
-import time
 
 import numpy as np
 
@@ -64,7 +62,10 @@ def run_parser() -> argparse.ArgumentParser:
     p.add_argument("--frame-backend", choices=BACKENDS, default="auto")
     p.add_argument("--video", action="store_true", help="encode the frames into OUT/CASE.mp4 (implies --frames)")
     p.add_argument("--show", action="store_true", help="open a live window (needs a display)")
-    p.add_argument("--quiet", action="store_true", help="no progress lines")
+    p.add_argument("--checkpoint-interval", type=_positive_float("--checkpoint-interval"), metavar="SECONDS",
+                   help="write OUT/checkpoint.h5 every SECONDS of simulated time, for 'resume OUT'")
+    p.add_argument("--no-paraview", action="store_true", help="do not write the snapshots to OUT/particles.vtkhdf")
+    p.add_argument("--quiet", action="store_true", help="no progress bar or lines")
     return p
 
 
@@ -96,6 +97,8 @@ def main(argv=None) -> int:
         return 0
     if argv and argv[0] == "plot":
         return plot_main(argv[1:])
+    if argv and argv[0] == "resume":
+        return resume_main(argv[1:])
     args = run_parser().parse_args(argv)
     try:
         case = build_case(args)
@@ -130,19 +133,19 @@ def run_case(case, args) -> int:
               file=sys.stderr)
         return EXIT_BAD_INPUT
     from .output.results import ResultsWriter
-    from .simulation import Simulation, SimulationUnstable
+    from .simulation import Simulation
 
-    quiet = args.quiet
-    say = (lambda *a: None) if quiet else (lambda *a: print(*a, flush=True))
+    say = _say(args.quiet)
     say(f"case {case.name}: {case.description}")
     sim = Simulation(case, arch=args.arch)
-    st = sim.stats(consistency=False)
-    say(f"  {st['fluid_particles']} fluid + {st['virtual_particles']} virtual particles, dx = {case.numerics.dx:g} m, "
-        f"c = {sim.sound_speed:.3g} m/s, preset {case.features.label}, terms: {', '.join(st['compiled_terms'])}")
-    say(f"  set-up and compilation {sim.setup_time:.2f} s")
-    results_path = os.path.join(out, "results.h5")
-    writer = ResultsWriter(results_path, sim, solver_settings={"arch": args.arch})
+    _describe(sim, say)
+    writer = ResultsWriter(os.path.join(out, "results.h5"), sim, solver_settings={"arch": args.arch})
     sim.listeners.append(writer)
+    paraview = None
+    if case.numerics.snapshot_interval > 0 and not args.no_paraview:
+        from .output.paraview import ParaviewWriter
+        paraview = ParaviewWriter(os.path.join(out, PARAVIEW_FILE), sim)
+        sim.listeners.append(paraview)
 
     recorder = None
     if args.frames or args.video:
@@ -164,42 +167,14 @@ def run_case(case, args) -> int:
         writer.close("finished", sim.stats())
         return 0
 
-    last = [time.perf_counter()]
-
-    def progress(s):
-        if recorder is not None:
-            recorder.maybe_record(s)
-        now = time.perf_counter()
-        if now - last[0] >= 2.0:
-            last[0] = now
-            rate = s.solver.fluid.n * s.steps / max(s.wall_time + now - started, 1e-9)
-            say(f"  t = {s.t:8.4f} / {case.numerics.t_end:g} s  dt = {s.dt:.2e}  step {s.steps}  "
-                f"{rate:.3g} particle-steps/s")
-
-    status, code = "finished", 0
-    started = time.perf_counter()
-    try:
-        if recorder is not None:
-            recorder.maybe_record(sim)
-        sim.advance_to(case.numerics.t_end, progress)
-    except SimulationUnstable as err:
-        print(f"error: unstable: {err}", file=sys.stderr)
-        status, code = f"unstable: {err}", EXIT_UNSTABLE
-    except KeyboardInterrupt:
-        print("interrupted: results so far are kept", file=sys.stderr)
-        status, code = "interrupted", EXIT_INTERRUPTED
-    finally:
-        writer(sim, "probe")
-        stats = sim.stats()
-        if recorder is not None:
-            stats["frames"] = recorder.frame_count
-            stats["frame_backend"] = recorder.backend_name
-        writer.close(status, stats)
-    if case.probes:
-        from .output.figures import probe_histories
-        rows = [dict(name=p.name, kind=p.kind, x=p.x, y=p.y, t=np.asarray(sim.series[p.name][0]),
-                     value=np.asarray(sim.series[p.name][1])) for p in case.probes]
-        probe_histories(rows, case, os.path.join(out, "probes.png"))
+    checkpointer = None
+    if args.checkpoint_interval:
+        from .checkpoint import Checkpointer
+        run = {"arch": args.arch, "checkpoint_interval": args.checkpoint_interval, "paraview": paraview is not None}
+        checkpointer = Checkpointer(out, args.checkpoint_interval, run, writer)
+    if recorder is not None:
+        recorder.maybe_record(sim)
+    code = _run(sim, out, writer, checkpointer, recorder, args.quiet)
     if recorder is not None and args.video:
         from .output.frames import encode_video
         try:
@@ -207,8 +182,114 @@ def run_case(case, args) -> int:
             say(f"  video: {os.path.join(out, case.name + '.mp4')} ({n} frames)")
         except (RuntimeError, FileNotFoundError) as err:
             print(f"warning: --video: {err}; the frames are kept in {os.path.join(out, 'frames')}", file=sys.stderr)
-    say(summary(sim, stats, out))
     return code
+
+
+PARAVIEW_FILE = "particles.vtkhdf"
+
+
+def _say(quiet):
+    return (lambda *a: None) if quiet else (lambda *a: print(*a, flush=True))
+
+
+def _describe(sim, say):
+    st = sim.stats(consistency=False)
+    say(f"  {st['fluid_particles']} fluid + {st['virtual_particles']} virtual particles, dx = {sim.case.numerics.dx:g} m, "
+        f"c = {sim.sound_speed:.3g} m/s, preset {sim.case.features.label}, terms: {', '.join(st['compiled_terms'])}")
+    say(f"  set-up and compilation {sim.setup_time:.2f} s")
+
+
+def _run(sim, out, writer, checkpointer, recorder, quiet) -> int:
+    """Advance to t_end with progress and checkpoints, then close the results, draw the
+    probes and print the summary; the exit code."""
+    from .output.progress import make_progress
+    from .simulation import SimulationUnstable
+    case = sim.case
+    progress = make_progress(case.numerics.t_end, sim.solver.fluid.n, quiet)
+
+    def after_step(s):
+        if recorder is not None:
+            recorder.maybe_record(s)
+        progress.update(s)
+        if checkpointer is not None:
+            checkpointer(s)
+
+    status, code = "finished", 0
+    try:
+        sim.advance_to(case.numerics.t_end, after_step)
+    except SimulationUnstable as err:
+        print(f"error: unstable: {err}", file=sys.stderr)
+        status, code = f"unstable: {err}", EXIT_UNSTABLE
+    except KeyboardInterrupt:
+        print("interrupted: results so far are kept", file=sys.stderr)
+        status, code = "interrupted", EXIT_INTERRUPTED
+    finally:
+        progress.close()
+        writer(sim, "probe")
+        stats = sim.stats()
+        if recorder is not None:
+            stats["frames"] = recorder.frame_count
+            stats["frame_backend"] = recorder.backend_name
+        if checkpointer is not None:
+            stats["checkpoints"] = checkpointer.count
+            stats["checkpoint_time_s"] = checkpointer.seconds
+        writer.close(status, stats)
+    if checkpointer is not None and checkpointer.count and code:
+        print(f"  continue from the checkpoint at t = {checkpointer.last_t:.4g} s with: "
+              f"python -m taichi_slosh resume {out}", file=sys.stderr)
+    if case.probes:
+        from .output.figures import probe_histories
+        rows = [dict(name=p.name, kind=p.kind, x=p.x, y=p.y, t=np.asarray(sim.series[p.name][0]),
+                     value=np.asarray(sim.series[p.name][1])) for p in case.probes]
+        probe_histories(rows, case, os.path.join(out, "probes.png"))
+    _say(quiet)(summary(sim, stats, out))
+    return code
+
+
+def resume_main(argv) -> int:
+    p = argparse.ArgumentParser(prog="python -m taichi_slosh resume",
+                                description="Continue a stopped or crashed run from its last checkpoint into the "
+                                            "same results.h5 (what was written after the checkpoint is computed again).")
+    p.add_argument("dir", help="the run's output folder (holding checkpoint.h5 and results.h5)")
+    p.add_argument("--t-end", type=_positive_float("--t-end"), help="a new end time, s (default: the run's own)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar or lines")
+    args = p.parse_args(argv)
+    from .checkpoint import Checkpointer, read_checkpoint
+    from .output.results import case_from_json
+    try:
+        cp = read_checkpoint(args.dir)
+        case = case_from_json(cp.case_json)
+        if args.t_end is not None:
+            case.numerics.t_end = args.t_end
+        validate(case)
+        if cp.numbers["t"] >= case.numerics.t_end:
+            raise CaseError(f"--t-end: the checkpoint is at t = {cp.numbers['t']:.6g} s, past the end "
+                            f"{case.numerics.t_end:g} s; give a later --t-end")
+    except (CaseError, FileNotFoundError, OSError, KeyError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    from .output.results import ResultsWriter, open_results, truncated_copy
+    from .simulation import Simulation
+    results = os.path.join(args.dir, "results.h5")
+    truncated_copy(results, results + ".resume", cp.probe_counts, cp.snapshot_count)
+    os.replace(results + ".resume", results)
+
+    say = _say(args.quiet)
+    say(f"case {case.name}: resumed at t = {cp.numbers['t']:.6g} s, step {cp.numbers['steps']}")
+    sim = Simulation(case, arch=cp.run["arch"])
+    with open_results(results) as f:
+        series = {name: (f["probes"][name]["t"][()], f["probes"][name]["value"][()]) for name in cp.probe_counts}
+    sim.restore(cp.numbers, cp.arrays, series)
+    _describe(sim, say)
+    writer = ResultsWriter(results, sim, append=True)
+    sim.listeners.append(writer)
+    paraview_path = os.path.join(args.dir, PARAVIEW_FILE)
+    if cp.run.get("paraview") and os.path.isfile(paraview_path):
+        from .output.paraview import ParaviewWriter
+        sim.listeners.append(ParaviewWriter(paraview_path, sim, keep=cp.snapshot_count))
+    checkpointer = Checkpointer(args.dir, cp.run["checkpoint_interval"], cp.run, writer,
+                                next_checkpoint=cp.next_checkpoint)
+    return _run(sim, args.dir, writer, checkpointer, None, args.quiet)
 
 
 def summary(sim, stats, out) -> str:
