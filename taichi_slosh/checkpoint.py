@@ -24,10 +24,23 @@ from . import __version__
 CHECKPOINT = "checkpoint.h5"
 
 
+def motion_file_digests(case) -> dict:
+    """sha256 of each measured-motion file, by field: a resume refuses a changed record."""
+    import hashlib
+    from .settings import MotionTable
+    out = {}
+    for key in ("surge", "pitch"):
+        m = getattr(case.motion, key)
+        if isinstance(m, MotionTable):
+            with open(m.file, "rb") as f:
+                out[f"motion.{key}.file"] = hashlib.sha256(f.read()).hexdigest()
+    return out
+
+
 @dataclass
 class Checkpoint:
     case_json: str
-    run: dict                 # the run's options: arch, checkpoint_interval, paraview
+    run: dict                 # the run's options: arch, checkpoint_interval, paraview, motion_files
     numbers: dict
     arrays: dict
     probe_counts: dict

@@ -169,8 +169,9 @@ def run_case(case, args) -> int:
 
     checkpointer = None
     if args.checkpoint_interval:
-        from .checkpoint import Checkpointer
-        run = {"arch": args.arch, "checkpoint_interval": args.checkpoint_interval, "paraview": paraview is not None}
+        from .checkpoint import Checkpointer, motion_file_digests
+        run = {"arch": args.arch, "checkpoint_interval": args.checkpoint_interval, "paraview": paraview is not None,
+               "motion_files": motion_file_digests(case)}
         checkpointer = Checkpointer(out, args.checkpoint_interval, run, writer)
     if recorder is not None:
         recorder.maybe_record(sim)
@@ -216,7 +217,10 @@ def _run(sim, out, writer, checkpointer, recorder, quiet) -> int:
 
     status, code = "finished", 0
     try:
-        sim.advance_to(case.numerics.t_end, after_step)
+        try:
+            sim.advance_to(case.numerics.t_end, after_step)
+        finally:
+            progress.close()     # the bar ends before any message below
     except SimulationUnstable as err:
         print(f"error: unstable: {err}", file=sys.stderr)
         status, code = f"unstable: {err}", EXIT_UNSTABLE
@@ -224,7 +228,6 @@ def _run(sim, out, writer, checkpointer, recorder, quiet) -> int:
         print("interrupted: results so far are kept", file=sys.stderr)
         status, code = "interrupted", EXIT_INTERRUPTED
     finally:
-        progress.close()
         writer(sim, "probe")
         stats = sim.stats()
         if recorder is not None:
@@ -254,7 +257,7 @@ def resume_main(argv) -> int:
     p.add_argument("--t-end", type=_positive_float("--t-end"), help="a new end time, s (default: the run's own)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or lines")
     args = p.parse_args(argv)
-    from .checkpoint import Checkpointer, read_checkpoint
+    from .checkpoint import Checkpointer, motion_file_digests, read_checkpoint
     from .output.results import case_from_json
     try:
         cp = read_checkpoint(args.dir)
@@ -262,6 +265,11 @@ def resume_main(argv) -> int:
         if args.t_end is not None:
             case.numerics.t_end = args.t_end
         validate(case)
+        now = motion_file_digests(case)
+        for field, digest in cp.run.get("motion_files", {}).items():
+            if now.get(field) != digest:
+                raise CaseError(f"{field}: the measured motion changed since the checkpoint; a resume "
+                                f"would not continue the same run")
         if cp.numbers["t"] >= case.numerics.t_end:
             raise CaseError(f"--t-end: the checkpoint is at t = {cp.numbers['t']:.6g} s, past the end "
                             f"{case.numerics.t_end:g} s; give a later --t-end")
@@ -271,7 +279,11 @@ def resume_main(argv) -> int:
     from .output.results import ResultsWriter, open_results, truncated_copy
     from .simulation import Simulation
     results = os.path.join(args.dir, "results.h5")
-    truncated_copy(results, results + ".resume", cp.probe_counts, cp.snapshot_count)
+    try:   # into a new file, put in place only once whole
+        truncated_copy(results, results + ".resume", cp.probe_counts, cp.snapshot_count)
+    except (OSError, ValueError, KeyError) as err:
+        print(f"error: resume: {results} does not hold what the checkpoint wrote ({err})", file=sys.stderr)
+        return EXIT_BAD_INPUT
     os.replace(results + ".resume", results)
 
     say = _say(args.quiet)

@@ -24,9 +24,8 @@ length = 0.4
 height = 0.3
 [[fluid_block]]
 height = 0.1
-[motion.surge]
-amplitude = 0.01
-period = 0.6
+[motion.surge]          # a measured record: 1 cm at 0.6 s, sampled at 100 Hz
+file = "surge.csv"
 [[probe]]
 name = "gauge"
 kind = "wave_gauge"
@@ -53,9 +52,12 @@ def probes(path):
         return {name: (g["t"][()], g["value"][()]) for name, g in f["probes"].items()}
 
 
-def test_a_killed_run_is_read_live_and_resumed_bit_for_bit(tmp_path):
+def test_a_killed_run_is_read_live_and_resumed_bit_for_bit(tmp_path, capsys):
     case = tmp_path / "tank.toml"
     case.write_text(CASE)
+    t = np.arange(0.0, 0.3, 0.01)
+    record = np.column_stack([t, 0.01 * np.sin(2 * np.pi * t / 0.6)])
+    np.savetxt(tmp_path / "surge.csv", record, delimiter=",", header="t,surge", comments="", fmt="%.12g")
     # one uninterrupted run
     ref = tmp_path / "ref"
     r = subprocess.run(cli(str(case), "--out", str(ref), "--quiet"), capture_output=True, text=True, timeout=600)
@@ -104,9 +106,15 @@ def test_a_killed_run_is_read_live_and_resumed_bit_for_bit(tmp_path):
     reader.UpdateInformation()
     assert reader.GetNumberOfSteps() == snapshots       # the steps after the checkpoint written once
 
-    # a resume asked to stop before its checkpoint is refused before Taichi starts
+    # refused before Taichi starts: a resume to stop before its checkpoint, a folder without
+    # one, and a measured motion changed since
     assert main(["resume", str(out), "--t-end", "0.001"]) == 2
     assert main(["resume", str(tmp_path / "nothing")]) == 2
+    record[5, 1] += 1e-4
+    np.savetxt(tmp_path / "surge.csv", record, delimiter=",", header="t,surge", comments="", fmt="%.12g")
+    capsys.readouterr()
+    assert main(["resume", str(out), "--t-end", "0.2"]) == 2
+    assert "motion.surge.file" in capsys.readouterr().err
 
 
 def test_state_holds_every_field_that_carries_over(tmp_path):

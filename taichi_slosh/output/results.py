@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import warnings
 
 import h5py
 import numpy as np
@@ -158,10 +159,18 @@ class ResultsWriter:
             return
         self.file.close()
         self.file = None
-        with h5py.File(self.path, "r+", libver="latest") as f:
-            f.attrs["status"] = status
-            if stats is not None:
-                f.attrs["stats"] = json.dumps(stats, default=float)
+        # a live reader (SWMR) holds a lock that a plain reopen waits on; the attributes are
+        # a small write readers do not depend on, so go past the lock then
+        for locking in (None, False):
+            try:
+                with h5py.File(self.path, "r+", libver="latest", locking=locking) as f:
+                    f.attrs["status"] = status
+                    if stats is not None:
+                        f.attrs["stats"] = json.dumps(stats, default=float)
+                return
+            except OSError as err:
+                error = err
+        warnings.warn(f"{self.path}: could not record the status {status!r} ({error})")
 
 
 def truncated_copy(src, dst, probe_counts: dict, snapshot_count: int) -> None:
