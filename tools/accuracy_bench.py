@@ -14,6 +14,7 @@ Problems:
                 (k a = 0.07) against the linear transient: RMS gauge error over its peak
   surge_t13     the paper's 1.73 m tank at T = 1.3 s, A = 32 mm, 10 s: RMS gauge difference
                 from linear theory relative to its peak (not a linear regime: a comparison)
+  free_mode_long  the free mode for 50 periods (33.6 s): the wave energy kept (wave_energy_kept)
   wave_decay    from the free_mode runs: the effective viscosity nu_num = decay / (2 k^2) of
                 the first mode (VALIDATION.md 3), in m^2/s; lower is better
   still_water   the hydrostatic tank for 10 s: |mean bottom pressure over 5-10 s / rho g h - 1|,
@@ -82,6 +83,15 @@ def free_mode(n_depth):
     return case, error
 
 
+def free_mode_long(n_depth):
+    """The free mode for 50 periods: the wave energy a scheme keeps over a long run."""
+    case, error = free_mode(n_depth)
+    case.name = "free_mode_long"
+    case.numerics.t_end = 50 * 2 * math.pi / natural_frequency(case.tank.length, case.fluid_blocks[0].height)
+    case.numerics.probe_interval = 0.01
+    return case, error
+
+
 def _surge(name, n_depth, amplitude, period, t_end):
     h = 0.6
     case = Case(name=name, tank=Tank(1.73, 1.15), fluid_blocks=[FluidBlock(height=h)],
@@ -146,12 +156,12 @@ def pitch_4deg(n_depth):
     return case, error
 
 
-PROBLEMS = {"hydrostatic": hydrostatic, "free_mode": free_mode, "surge_offres": surge_offres, "surge_t13": surge_t13,
+PROBLEMS = {"hydrostatic": hydrostatic, "free_mode": free_mode, "free_mode_long": free_mode_long, "surge_offres": surge_offres, "surge_t13": surge_t13,
             "still_water": still_water, "pitch_4deg": pitch_4deg}
-FULL = {"hydrostatic": [10, 20, 40, 80], "free_mode": [10, 16, 24, 40],
+FULL = {"hydrostatic": [10, 20, 40, 80], "free_mode": [10, 16, 24, 40], "free_mode_long": [20],
         "surge_offres": [10, 15, 20, 30], "surge_t13": [10, 15, 20, 30],
         "still_water": [10, 20, 40], "pitch_4deg": [15, 31]}
-QUICK = {"hydrostatic": [10, 15, 20, 30], "free_mode": [10, 13, 16, 20],
+QUICK = {"hydrostatic": [10, 15, 20, 30], "free_mode": [10, 13, 16, 20], "free_mode_long": [],
          "surge_offres": [8, 10, 12, 15], "surge_t13": [10], "still_water": [10, 20], "pitch_4deg": [15]}
 
 
@@ -185,7 +195,7 @@ def state_metrics(sim, trace, problem):
     out = {"consistency_p99": sim.density_consistency()["p99"],
            "centre_drift_dx": float((height[late].mean() - height[0]) / case.numerics.dx),
            "energy_drift": float((trace.energy[-1] - trace.energy[0]) / (m.sum() * G * case.tank.height))}
-    if problem == "free_mode":
+    if problem in ("free_mode", "free_mode_long"):
         # the wave's energy is what the run holds above the same tank's still run: the
         # lattice settles and the acoustic start decays in both
         still = dataclasses.replace(case, fluid_blocks=[dataclasses.replace(case.fluid_blocks[0], wave_amplitude=0.0)])
@@ -293,7 +303,7 @@ GAUGE_PROBLEMS = ("free_mode", "surge_offres", "surge_t13")   # judged on a wave
 METRIC = {"hydrostatic": "|p_bottom / rho g h - 1|", "free_mode": "|T / T_linear - 1|",
           "surge_offres": "RMS gauge error / peak", "surge_t13": "RMS difference from linear / peak",
           "wave_decay": "|nu_num| (m^2/s)", "still_water": "|p_bottom / rho g h - 1| over 5-10 s",
-          "pitch_4deg": "max |P amplitude / linear - 1|"}
+          "pitch_4deg": "max |P amplitude / linear - 1|", "free_mode_long": "|T / T_linear - 1| over 50 periods"}
 
 
 def convergence_order(rows):
