@@ -309,7 +309,8 @@ def apply_overrides(case: Case, preset: Optional[str] = None, settings: Optional
 
     A new preset keeps the switches the case itself set away from its own preset (a case
     file's [features] table): they are the case's, not the preset's. A bare feature name
-    (`kgc=off`) is looked up in [features], then [numerics].
+    (`kgc=off`) is looked up in [features], then [numerics]. `tank.X` and
+    `motion.surge.X` / `motion.pitch.X` change the geometry and an existing harmonic.
     """
     case = dataclasses.replace(case)
     case.numerics = dataclasses.replace(case.numerics)
@@ -320,18 +321,49 @@ def apply_overrides(case: Case, preset: Optional[str] = None, settings: Optional
         case.features = dataclasses.replace(case.features)
     for key, value in (settings or {}).items():
         section, _, name = key.rpartition(".")
+        if section.startswith("motion"):
+            case.motion = _override_motion(case.motion, key, value)
+            continue
+        if section == "tank":
+            case.tank = dataclasses.replace(case.tank)
         if not section:
             section = next((s for s in ("features", "numerics", "fluid")
                             if name in {f.name for f in dataclasses.fields(getattr(case, s))}), None)
             if section is None:
                 raise CaseError(f"--set {key}: unknown setting (use features.X, numerics.X or fluid.X)")
-        if section not in ("features", "numerics", "fluid"):
-            raise CaseError(f"--set {key}: only features, numerics and fluid can be set")
+        if section not in ("features", "numerics", "fluid", "tank"):
+            raise CaseError(f"--set {key}: only features, numerics, fluid, tank and motion.surge/pitch can be set")
         target = getattr(case, section)
         if name not in {f.name for f in dataclasses.fields(target)} or name == "preset":
             raise CaseError(f"--set {key}: unknown field {section}.{name}")
         setattr(target, name, value)
     return case
+
+
+def _override_motion(motion: Motion, key: str, value) -> Motion:
+    """`motion.surge.period=1.6` and the like: the harmonic's fields as a case file names
+    them (amplitude, period or omega, phase_deg; pitch: amplitude_deg), re-parsed by the
+    case file's own parser so that the same conversions and messages apply."""
+    parts = key.split(".")
+    if len(parts) != 3 or parts[1] not in ("surge", "pitch"):
+        raise CaseError(f"--set {key}: unknown setting (motion.surge.X or motion.pitch.X)")
+    _, which, name = parts
+    _number(value, key)
+    current = getattr(motion, which)
+    if current is None:
+        raise CaseError(f"--set {key}: the case has no [motion.{which}] to change")
+    angle = which == "pitch"
+    table = {"period": current.period, "phase": current.phase}
+    table["amplitude_deg" if angle else "amplitude"] = (math.degrees(current.amplitude) if angle
+                                                        else current.amplitude)
+    if name == "omega":
+        del table["period"]
+    if name == "phase_deg":
+        del table["phase"]
+    table[name] = value
+    motion = dataclasses.replace(motion)
+    setattr(motion, which, _harmonic(table, f"motion.{which}", angle=angle))
+    return motion
 
 
 # ---------------------------------------------------------------------------------------
