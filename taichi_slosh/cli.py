@@ -96,6 +96,9 @@ def main(argv=None) -> int:
         return 0
     if argv and argv[0] == "plot":
         return plot_main(argv[1:])
+    if argv and argv[0] == "sweep":
+        from .sweep import sweep_main
+        return sweep_main(argv[1:])
     args = run_parser().parse_args(argv)
     try:
         case = build_case(args)
