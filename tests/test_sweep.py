@@ -1,6 +1,7 @@
 """Sweeps: the grid, its validation before anything starts, and a two-point sweep on a
 local Dask cluster that resumes by running only the point it lost."""
 import csv
+import json
 import math
 import os
 import subprocess
@@ -14,7 +15,7 @@ pytest.importorskip("dask.distributed")
 from taichi_slosh import load_case  # noqa: E402
 from taichi_slosh.cli import main  # noqa: E402
 from taichi_slosh.settings import CaseError, apply_overrides, validate  # noqa: E402
-from taichi_slosh.sweep import grid, parse_axis, point_name  # noqa: E402
+from taichi_slosh.sweep import POINT_FILE, grid, parse_axis, point_done, point_name  # noqa: E402
 
 TINY_SURGE = """
 name = "tiny_surge"
@@ -137,3 +138,16 @@ def test_two_point_sweep_on_a_local_cluster_then_resume(tmp_path, tiny_case):
     assert os.stat(kept).st_mtime_ns == kept_mtime
     with open(out / "summary.csv") as f:
         assert [row["status"] for row in csv.DictReader(f)] == ["finished", "finished"]
+
+
+@pytest.mark.parametrize("status, options, done", [
+    ("finished", ["--set", "motion.surge.period=0.4"], True),
+    ("running", ["--set", "motion.surge.period=0.4"], False),      # killed mid-run
+    ("interrupted", ["--set", "motion.surge.period=0.4"], False),
+    ("finished", ["--t-end", "2.0", "--set", "motion.surge.period=0.4"], False),  # another command
+])
+def test_a_point_is_done_when_finished_by_the_same_command(tmp_path, status, options, done):
+    with h5py.File(tmp_path / "results.h5", "w") as f:
+        f.attrs["status"] = status
+    (tmp_path / POINT_FILE).write_text(json.dumps({"case": "surge", "options": ["--set", "motion.surge.period=0.4"]}))
+    assert point_done(str(tmp_path), "surge", options) is done
