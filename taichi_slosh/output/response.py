@@ -95,8 +95,8 @@ def response_curves(rows, case, axes, path):
             style = dict(color="k", ls=":", lw=1.2) if n % 2 else dict(color="0.6", ls=":", lw=1.0)
             for ax in axs[:, 0]:
                 ax.axvline(T, **style)
-            axs[0, 0].annotate(f"T{n} = {T:.3g} s", (T, 1.0), xycoords=("data", "axes fraction"),
-                               xytext=(3, -12), textcoords="offset points", fontsize=8)
+            axs[-1, 0].annotate(f"T{n} = {T:.3g} s", (T, 0.0), xycoords=("data", "axes fraction"),
+                                xytext=(3, 4), textcoords="offset points", fontsize=8)
         axs[0, 0].set_xlim(lo, hi)
     for ax in axs[:, 0]:
         ax.legend(fontsize=7, loc="best")
