@@ -176,7 +176,12 @@ def run_on_dask(jobs: list[tuple], scheduler: str | None, workers: int, say) -> 
         # that dies takes only its own point with it
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                dashboard_address=None)
-    client = Client(scheduler or cluster)
+    try:
+        client = Client(scheduler or cluster, timeout="20s")
+    except OSError as err:
+        if cluster is not None:
+            cluster.close()
+        raise CaseError(f"--scheduler {scheduler}: cannot connect ({err})") from None
     try:
         threads = max(1, (os.cpu_count() or 1) // workers) if cluster is not None else None
         futures = {client.submit(run_point, *job, threads, pure=False, key=f"point-{os.path.basename(job[2])}"): job
@@ -280,7 +285,8 @@ def sweep_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="a setting fixed for every point (repeatable)")
     where = p.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=int, default=2, help="local cluster: worker processes (default 2)")
+    # default None, not 2: argparse would not see an explicit --workers 2 beside --scheduler
+    where.add_argument("--workers", type=int, help="local cluster: worker processes (default 2)")
     where.add_argument("--scheduler", metavar="ADDRESS",
                        help="a running Dask scheduler, e.g. tcp://10.0.0.5:8786 (its workers need taichi_slosh "
                             "and this sweep folder at the same path)")
@@ -293,6 +299,7 @@ def sweep_main(argv) -> int:
     say = (lambda *a: None) if args.quiet else (lambda *a: print(*a, flush=True))
     # a case file is given to the workers by its absolute path
     case_arg = os.path.abspath(args.case) if os.path.isfile(args.case) else args.case
+    args.workers = 2 if args.workers is None else args.workers
     try:
         if args.workers < 1:
             raise CaseError(f"--workers: must be >= 1, got {args.workers}")
@@ -319,6 +326,9 @@ def sweep_main(argv) -> int:
             print("interrupted: finished points are kept; run the same command again for the rest",
                   file=sys.stderr)
             return 130
+        except CaseError as err:
+            print(f"error: {err}", file=sys.stderr)
+            return EXIT_BAD_INPUT
     wall = time.perf_counter() - started
     rows = summary_rows(points, dirs)
     csv_path, h5_path = write_summary(rows, out, case_arg, axes)

@@ -103,6 +103,13 @@ def test_a_varied_setting_cannot_also_be_fixed(tmp_path, capsys, tiny_case):
     assert "numerics.t_end" in capsys.readouterr().err
 
 
+def test_workers_and_scheduler_exclude_each_other(tmp_path, tiny_case):
+    with pytest.raises(SystemExit) as stop:   # argparse: "not allowed with argument --workers"
+        main(["sweep", tiny_case, "--vary", "motion.surge.period=0.4,0.6", "--workers", "2",
+              "--scheduler", "tcp://127.0.0.1:8786", "--out", str(tmp_path / "s")])
+    assert stop.value.code == 2
+
+
 def _sweep(case, out):
     return subprocess.run([sys.executable, "-m", "taichi_slosh", "sweep", case, "--vary",
                            "motion.surge.period=0.4,0.6", "--workers", "2", "--out", str(out)],
