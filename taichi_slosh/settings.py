@@ -352,6 +352,8 @@ def _override_motion(motion: Motion, key: str, value) -> Motion:
     current = getattr(motion, which)
     if current is None:
         raise CaseError(f"--set {key}: the case has no [motion.{which}] to change")
+    if not isinstance(current, Harmonic):
+        raise CaseError(f"--set {key}: motion.{which} is not a single harmonic; change it in the case file")
     angle = which == "pitch"
     table = {"period": current.period, "phase": current.phase}
     table["amplitude_deg" if angle else "amplitude"] = (math.degrees(current.amplitude) if angle
