@@ -99,6 +99,9 @@ def main(argv=None) -> int:
         return plot_main(argv[1:])
     if argv and argv[0] == "resume":
         return resume_main(argv[1:])
+    if argv and argv[0] == "sweep":
+        from .sweep import sweep_main
+        return sweep_main(argv[1:])
     args = run_parser().parse_args(argv)
     try:
         case = build_case(args)
