@@ -145,9 +145,9 @@ def point_status(out_dir: str) -> str:
     path = os.path.join(out_dir, "results.h5")
     if not os.path.isfile(path):
         return "missing"
-    import h5py
+    from .output.results import open_results
     try:
-        with h5py.File(path, "r") as f:
+        with open_results(path) as f:   # SWMR: a running or killed point reads too
             return str(f.attrs.get("status", "missing"))
     except OSError:  # a run killed before its first flush
         return "missing"
@@ -213,8 +213,8 @@ def point_row(out_dir: str) -> dict:
         pass
     if row["status"] == "missing":
         return row
-    import h5py
-    with h5py.File(os.path.join(out_dir, "results.h5"), "r") as f:
+    from .output.results import open_results
+    with open_results(os.path.join(out_dir, "results.h5")) as f:
         for name, grp in f["probes"].items():
             v = grp["value"][:]
             v = v[np.isfinite(v)]
