@@ -1,7 +1,10 @@
 """python -m taichi_slosh CASE [options] | list | plot DIR
 
-Exit codes: 0 done, 2 bad input (before any compilation), 3 unstable run (what was written
-stays readable), 130 interrupted (likewise).
+Exit codes: 0 done; 2 bad input or an output folder that cannot take the run (both before
+any compilation); 3 unstable run (what was written stays readable); 4 the results could not
+be written mid-run (disk full: the file keeps what its last flush wrote); 128 + the signal
+when stopped by one, with the results flushed and status "interrupted": 130 Ctrl-C (SIGINT),
+143 SIGTERM, 129 SIGHUP.
 """
 from __future__ import annotations
 
@@ -14,9 +17,10 @@ import time
 
 import numpy as np
 
+from .output.safety import OutputFailed, OutputRefused, RunStopped, StopSignals, claim_output, exit_code_for
 from .settings import PRESETS, CaseError, apply_overrides, parse_value, validate
 
-EXIT_BAD_INPUT, EXIT_UNSTABLE, EXIT_INTERRUPTED = 2, 3, 130
+EXIT_BAD_INPUT, EXIT_UNSTABLE, EXIT_OUTPUT_FAILED, EXIT_INTERRUPTED = 2, 3, 4, 130
 
 
 def _positive_float(name):
@@ -51,6 +55,7 @@ def run_parser() -> argparse.ArgumentParser:
     p.add_argument("--dx", type=_positive_float("--dx"), help="particle spacing, m")
     p.add_argument("--t-end", type=_positive_float("--t-end"), help="end time, s")
     p.add_argument("--out", help="output folder (default: out/CASE)")
+    p.add_argument("--overwrite", action="store_true", help="replace the results already in the output folder")
     p.add_argument("--precision", choices=("f32", "f64"), help="floating point precision (default f64)")
     p.add_argument("--preset", choices=tuple(PRESETS), help="solver preset")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -102,7 +107,20 @@ def main(argv=None) -> int:
     except CaseError as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    return run_case(case, args)
+    args.out = args.out or os.path.join("out", case.name)
+    try:
+        lock = claim_output(args.out, case, overwrite=args.overwrite)
+    except OutputRefused as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        with StopSignals() as signals:
+            return run_case(case, args, signals)
+    except RunStopped as stop:   # during set-up: nothing written yet
+        print(f"interrupted by {stop} during set-up; nothing was written", file=sys.stderr)
+        return exit_code_for(stop.signum)
+    finally:
+        lock.release()
 
 
 def plot_main(argv) -> int:
@@ -121,16 +139,15 @@ def plot_main(argv) -> int:
     return 0
 
 
-def run_case(case, args) -> int:
-    out = args.out or os.path.join("out", case.name)
-    os.makedirs(out, exist_ok=True)
+def run_case(case, args, signals: StopSignals) -> int:
+    out = args.out
     from .output.interactive import has_display
     if args.show and not has_display():
         print("error: --show: no display (DISPLAY / WAYLAND_DISPLAY unset); use --frames for offscreen images",
               file=sys.stderr)
         return EXIT_BAD_INPUT
     from .output.results import ResultsWriter
-    from .simulation import Simulation, SimulationUnstable
+    from .simulation import Simulation
 
     quiet = args.quiet
     say = (lambda *a: None) if quiet else (lambda *a: print(*a, flush=True))
@@ -141,7 +158,10 @@ def run_case(case, args) -> int:
         f"c = {sim.sound_speed:.3g} m/s, preset {case.features.label}, terms: {', '.join(st['compiled_terms'])}")
     say(f"  set-up and compilation {sim.setup_time:.2f} s")
     results_path = os.path.join(out, "results.h5")
-    writer = ResultsWriter(results_path, sim, solver_settings={"arch": args.arch})
+    try:
+        writer = ResultsWriter(results_path, sim, solver_settings={"arch": args.arch})
+    except OutputFailed as err:
+        return report_output_failure(err)
     sim.listeners.append(writer)
 
     recorder = None
@@ -160,6 +180,10 @@ def run_case(case, args) -> int:
             print(f"error: --show: {err}", file=sys.stderr)
             writer.close("interrupted", sim.stats())
             return EXIT_BAD_INPUT
+        except KeyboardInterrupt as stop:
+            writer(sim, "probe")
+            writer.close("interrupted", sim.stats())
+            return exit_code_for(getattr(stop, "signum", 2))
         writer(sim, "probe")
         writer.close("finished", sim.stats())
         return 0
@@ -167,6 +191,7 @@ def run_case(case, args) -> int:
     last = [time.perf_counter()]
 
     def progress(s):
+        signals.check()
         if recorder is not None:
             recorder.maybe_record(s)
         now = time.perf_counter()
@@ -176,25 +201,20 @@ def run_case(case, args) -> int:
             say(f"  t = {s.t:8.4f} / {case.numerics.t_end:g} s  dt = {s.dt:.2e}  step {s.steps}  "
                 f"{rate:.3g} particle-steps/s")
 
-    status, code = "finished", 0
     started = time.perf_counter()
+    signals.deferred = True   # from here a signal stops the run between steps, never mid-write
+    status, code = step_to_end(sim, recorder, progress)
+    stats = sim.stats()
+    if recorder is not None:
+        stats["frames"] = recorder.frame_count
+        stats["frame_backend"] = recorder.backend_name
     try:
-        if recorder is not None:
-            recorder.maybe_record(sim)
-        sim.advance_to(case.numerics.t_end, progress)
-    except SimulationUnstable as err:
-        print(f"error: unstable: {err}", file=sys.stderr)
-        status, code = f"unstable: {err}", EXIT_UNSTABLE
-    except KeyboardInterrupt:
-        print("interrupted: results so far are kept", file=sys.stderr)
-        status, code = "interrupted", EXIT_INTERRUPTED
-    finally:
         writer(sim, "probe")
-        stats = sim.stats()
-        if recorder is not None:
-            stats["frames"] = recorder.frame_count
-            stats["frame_backend"] = recorder.backend_name
         writer.close(status, stats)
+    except OutputFailed as err:
+        code = report_output_failure(err)
+    if code == EXIT_OUTPUT_FAILED:
+        return code
     if case.probes:
         from .output.figures import probe_histories
         rows = [dict(name=p.name, kind=p.kind, x=p.x, y=p.y, t=np.asarray(sim.series[p.name][0]),
@@ -209,6 +229,36 @@ def run_case(case, args) -> int:
             print(f"warning: --video: {err}; the frames are kept in {os.path.join(out, 'frames')}", file=sys.stderr)
     say(summary(sim, stats, out))
     return code
+
+
+def step_to_end(sim, recorder, progress) -> tuple[str, int]:
+    """Advance to t_end; return the results' status and the exit code. An unexpected error
+    still leaves the file closed with its status, then propagates."""
+    try:
+        if recorder is not None:
+            recorder.maybe_record(sim)
+        sim.advance_to(sim.case.numerics.t_end, progress)
+    except OutputFailed as err:
+        return "output failed", report_output_failure(err)
+    except KeyboardInterrupt as stop:   # RunStopped from StopSignals, or a plain Ctrl-C
+        name = str(stop) or "SIGINT"
+        print(f"interrupted by {name}: results so far are kept", file=sys.stderr)
+        return "interrupted", exit_code_for(getattr(stop, "signum", 2))
+    except Exception as err:
+        from .simulation import SimulationUnstable
+        if isinstance(err, SimulationUnstable):
+            print(f"error: unstable: {err}", file=sys.stderr)
+            return f"unstable: {err}", EXIT_UNSTABLE
+        for listener in sim.listeners:
+            if hasattr(listener, "close"):
+                listener.close(f"crashed: {type(err).__name__}: {err}")
+        raise
+    return "finished", 0
+
+
+def report_output_failure(err) -> int:
+    print(f"error: {err}", file=sys.stderr)
+    return EXIT_OUTPUT_FAILED
 
 
 def summary(sim, stats, out) -> str:

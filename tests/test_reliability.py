@@ -1,0 +1,212 @@
+"""Nothing lost, nothing crashes: the output folder is claimed safely, stop signals flush the
+results, a full disk leaves a readable file, and a run is bit-for-bit repeatable."""
+import os
+import resource
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+import pytest
+
+from taichi_slosh.cli import main
+from taichi_slosh.output import safety
+
+TINY_CASE = """
+name = "tiny"
+[tank]
+length = 0.4
+height = 0.3
+[[fluid_block]]
+height = 0.1
+[[probe]]
+name = "gauge"
+kind = "wave_gauge"
+x = 0.05
+[motion.surge]
+amplitude = 0.01
+period = 0.5
+[numerics]
+dx = 0.01
+t_end = {t_end}
+probe_interval = 0.005
+snapshot_interval = {snapshot_interval}
+"""
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def tiny_case(tmp_path, t_end=0.03, snapshot_interval=0.01):
+    path = tmp_path / "tiny.toml"
+    path.write_text(TINY_CASE.format(t_end=t_end, snapshot_interval=snapshot_interval))
+    return str(path)
+
+
+def env():
+    return dict(os.environ, PYTHONPATH=REPO + os.pathsep + os.environ.get("PYTHONPATH", ""))
+
+
+def start_cli(*args, preexec_fn=None):
+    return subprocess.Popen([sys.executable, "-m", "taichi_slosh", *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=env(), preexec_fn=preexec_fn)
+
+
+def wait_for_stepping(proc, timeout=120):
+    """Read the run's output until its first progress line (it steps from then on)."""
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        line = proc.stdout.readline()
+        if " t = " in line:
+            return
+        assert line or proc.poll() is None, proc.stderr.read()
+    raise AssertionError("no progress line within the timeout")
+
+
+def datasets(path):
+    """Every dataset of an HDF5 file by name, as numpy arrays."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        f.visititems(lambda name, obj: out.__setitem__(name, obj[()]) if isinstance(obj, h5py.Dataset) else None)
+    return out
+
+
+# --------------------------------------------------------------------------- output folder
+
+def test_existing_results_are_refused_overwrite_replaces_them_bit_for_bit(tmp_path, capsys):
+    case, out = tiny_case(tmp_path), str(tmp_path / "run")
+    assert main([case, "--out", out, "--quiet"]) == 0
+    first = datasets(os.path.join(out, "results.h5"))
+    assert main([case, "--out", out, "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "--overwrite" in err and "--out" in err and err.count("\n") == 1
+    assert main([case, "--out", out, "--quiet", "--overwrite"]) == 0
+    again = datasets(os.path.join(out, "results.h5"))
+    # determinism: the same case twice gives the same bits on the CPU
+    assert first.keys() == again.keys() and len(first) > 6
+    for name in first:
+        assert np.array_equal(first[name], again[name]), name
+    assert not os.path.exists(os.path.join(out, ".lock"))
+
+
+def test_a_folder_another_run_is_writing_is_refused_before_taichi(tmp_path):
+    out = tmp_path / "busy"
+    out.mkdir()
+    sleeper = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        (out / ".lock").write_text(f"{sleeper.pid} -\n")
+        code = ("import sys; from taichi_slosh.cli import main; rc = main(sys.argv[1:]); "
+                "assert 'taichi' not in sys.modules; sys.exit(rc)")
+        r = subprocess.run([sys.executable, "-c", code, tiny_case(tmp_path), "--out", str(out)],
+                           capture_output=True, text=True, env=env())
+    finally:
+        sleeper.kill()
+        sleeper.wait()
+    assert r.returncode == 2, r.stderr
+    assert f"pid {sleeper.pid}" in r.stderr and "--out" in r.stderr and r.stderr.count("\n") == 1
+
+
+def test_a_stale_lock_is_taken_over(tmp_path):
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    (tmp_path / ".lock").write_text(f"{dead.pid} -\n")
+    lock = safety.claim_output(str(tmp_path), _case())
+    assert (tmp_path / ".lock").read_text().split()[0] == str(os.getpid())
+    lock.release()
+    assert not (tmp_path / ".lock").exists()
+
+
+def _case():
+    from taichi_slosh.registry import load_case
+    return load_case("hydrostatic")
+
+
+def test_an_unwritable_out_is_refused_with_exit_2(tmp_path, capsys):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder")
+    for out in (blocker, blocker / "sub"):
+        assert main([tiny_case(tmp_path), "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert f"--out {out}" in err and err.count("\n") == 1
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes through folder permissions")
+def test_a_folder_without_write_permission_is_refused(tmp_path, capsys):
+    locked = tmp_path / "ro"
+    locked.mkdir(mode=0o555)
+    assert main([tiny_case(tmp_path), "--out", str(locked)]) == 2
+    assert "cannot write there" in capsys.readouterr().err
+
+
+def test_too_little_free_space_is_refused_before_the_run(tmp_path, capsys, monkeypatch):
+    class Usage:
+        free = 1000   # bytes
+    monkeypatch.setattr(safety.shutil, "disk_usage", lambda path: Usage)
+    assert main([tiny_case(tmp_path), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "MB free" in err and "--out" in err and "numerics.snapshot_interval" in err
+    assert not (tmp_path / "o" / ".lock").exists()
+
+
+# --------------------------------------------------------------------------- signals
+
+@pytest.mark.parametrize("signals, code", [
+    ((signal.SIGTERM,), 143),
+    # Ctrl-C then more signals while it flushes: the first decides, the file stays whole
+    ((signal.SIGINT, signal.SIGINT, signal.SIGHUP, signal.SIGINT), 130),
+])
+def test_a_stop_signal_flushes_the_results(tmp_path, signals, code):
+    out = tmp_path / "run"
+    proc = start_cli(tiny_case(tmp_path, t_end=60.0), "--out", str(out))
+    try:
+        wait_for_stepping(proc)
+        for s in signals:
+            proc.send_signal(s)
+            time.sleep(0.02)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+    assert proc.returncode == code, err
+    assert "interrupted" in err and "Traceback" not in err
+    with h5py.File(out / "results.h5", "r") as f:
+        assert f.attrs["status"] == "interrupted"
+        t = f["probes/gauge/t"][:]
+        assert len(t) == len(f["probes/gauge/value"]) >= 2 and np.all(np.diff(t) > 0)
+        assert len(f["snapshots"]) >= 1 and "stats" in f.attrs
+    assert not (out / ".lock").exists()
+
+
+def test_sighup_is_noted_while_stepping_and_stops_between_steps():
+    with safety.StopSignals() as stop:
+        stop.deferred = True
+        os.kill(os.getpid(), signal.SIGHUP)
+        assert stop.received == signal.SIGHUP      # noted, nothing raised mid-step
+        with pytest.raises(KeyboardInterrupt) as e:
+            stop.check()
+    assert e.value.signum == signal.SIGHUP and safety.exit_code_for(e.value.signum) == 129
+    assert signal.getsignal(signal.SIGHUP) is signal.SIG_DFL   # the handlers are put back
+
+
+# --------------------------------------------------------------------------- disk full
+
+def _file_size_limit(nbytes):
+    def limit():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)   # a write past the limit fails with EFBIG
+        resource.setrlimit(resource.RLIMIT_FSIZE, (nbytes, nbytes))
+    return limit
+
+
+def test_running_out_of_space_mid_run_keeps_a_readable_file(tmp_path):
+    # a 1 MB file-size limit stands for a full disk: it is hit after some 30 snapshots
+    out = tmp_path / "full"
+    proc = start_cli(tiny_case(tmp_path, t_end=0.1, snapshot_interval=0.0005), "--out", str(out), "--quiet",
+                     preexec_fn=_file_size_limit(1_000_000))
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 4, err
+    assert "File too large" in err and "Traceback" not in err and err.strip().count("\n") == 0
+    with h5py.File(out / "results.h5", "r") as f:
+        assert f.attrs["status"].startswith("interrupted: results could not grow")
+        snaps = f["snapshots"]
+        assert 5 <= len(snaps) < 200
+        for name in snaps:
+            assert np.all(np.isfinite(snaps[name]["density"][:]))
