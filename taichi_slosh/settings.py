@@ -181,29 +181,41 @@ def block_x_max(block: FluidBlock, tank: Tank) -> float:
 # ---------------------------------------------------------------------------------------
 # Parsing from plain dicts (a TOML file, or overrides)
 
-def _take(table: dict, cls, where: str, convert=None):
-    """Build dataclass `cls` from `table`, rejecting unknown keys by their dotted name."""
-    if not isinstance(table, dict):
-        raise CaseError(f"{where}: expected a table, got {type(table).__name__}")
+def _key_text(key) -> str:
+    """A key as a message shows it: bare when it is a word, quoted otherwise (spaces, colons)."""
+    return key if isinstance(key, str) and key.isidentifier() and key.isascii() else repr(key)
+
+
+def _table(value, where: str) -> dict:
+    if not isinstance(value, dict):
+        raise CaseError(f"{where}: expected a table, got {type(value).__name__}")
+    return value
+
+
+def _take(table: dict, cls, where: str, convert=None, known: Optional[str] = None):
+    """Build dataclass `cls` from `table`, rejecting unknown keys by their dotted name;
+    `known` lists the keys as a case file spells them, where that differs from the fields."""
+    _table(table, where)
     names = {f.name: f for f in dataclasses.fields(cls)}
     kwargs = {}
     for key, value in table.items():
         if key not in names:
-            raise CaseError(f"{where}.{key}: unknown field (known: {', '.join(names)})")
+            raise CaseError(f"{where}.{_key_text(key)}: unknown field (known: {known or ', '.join(names)})")
         kwargs[key] = value
     if convert:
         kwargs = convert(kwargs)
     try:
         return cls(**kwargs)
-    except TypeError as err:
+    except TypeError:
         missing = [n for n, f in names.items() if n not in kwargs
                    and f.default is dataclasses.MISSING
                    and f.default_factory is dataclasses.MISSING]
-        raise CaseError(f"{where}: missing field(s) {', '.join(missing) or '?'} ({err})")
+        raise CaseError(f"{where}: missing field(s) {', '.join(missing) or '?'}"
+                        + (f" (give {known})" if known else ""))
 
 
 def _harmonic(table: dict, where: str, angle: bool) -> Harmonic:
-    t = dict(table)
+    t = dict(_table(table, where))
     if "omega" in t:
         if "period" in t:
             raise CaseError(f"{where}: give period or omega, not both")
@@ -218,7 +230,8 @@ def _harmonic(table: dict, where: str, angle: bool) -> Harmonic:
             t["amplitude"] = math.radians(_number(t.pop("amplitude_deg"), f"{where}.amplitude_deg"))
     if "phase_deg" in t:
         t["phase"] = math.radians(_number(t.pop("phase_deg"), f"{where}.phase_deg"))
-    return _take(t, Harmonic, where)
+    amplitude = "amplitude_deg" if angle else "amplitude"
+    return _take(t, Harmonic, where, known=f"{amplitude}, period or omega, phase_deg")
 
 
 def _number(value, where: str) -> float:
@@ -233,12 +246,12 @@ def case_from_dict(data: dict, name: str = "case") -> Case:
              "probe", "numerics", "features"}
     for key in data:
         if key not in known:
-            raise CaseError(f"{key}: unknown section (known: {', '.join(sorted(known))})")
+            raise CaseError(f"{_key_text(key)}: unknown section (known: {', '.join(sorted(known))})")
     if "tank" not in data:
         raise CaseError("tank: missing section [tank] with length and height")
     if "fluid_block" not in data:
         raise CaseError("fluid_block: missing, give at least one [[fluid_block]] with a height")
-    motion_table = dict(data.get("motion", {}))
+    motion_table = _table(data.get("motion", {}), "motion")
     motion = Motion()
     for key, value in motion_table.items():
         if key == "surge":
@@ -250,9 +263,10 @@ def case_from_dict(data: dict, name: str = "case") -> Case:
                 raise CaseError("motion.centre: expected [x, y] in metres")
             motion.centre = (_number(value[0], "motion.centre[0]"), _number(value[1], "motion.centre[1]"))
         else:
-            raise CaseError(f"motion.{key}: unknown field (known: surge, pitch, centre)")
-    features = features_for(data.get("features", {}).get("preset", DEFAULT_PRESET),
-                            {k: v for k, v in data.get("features", {}).items() if k != "preset"},
+            raise CaseError(f"motion.{_key_text(key)}: unknown field (known: surge, pitch, centre)")
+    feature_table = _table(data.get("features", {}), "features")
+    features = features_for(feature_table.get("preset", DEFAULT_PRESET),
+                            {k: v for k, v in feature_table.items() if k != "preset"},
                             "features")
     return Case(
         name=str(data.get("name", name)),
@@ -277,14 +291,14 @@ def _list(value, where):
 
 
 def features_for(preset: str, overrides: dict, where: str = "features") -> Features:
-    if preset not in PRESETS:
+    if not isinstance(preset, str) or preset not in PRESETS:
         raise CaseError(f"{where}.preset: unknown preset {preset!r} (allowed: {', '.join(PRESETS)})")
     base = dataclasses.asdict(Features())
     base.update(PRESETS[preset])
     base["preset"] = preset
     for key, value in overrides.items():
         if key not in base or key == "preset":
-            raise CaseError(f"{where}.{key}: unknown feature (known: {', '.join(k for k in base if k != 'preset')})")
+            raise CaseError(f"{where}.{_key_text(key)}: unknown feature (known: {', '.join(k for k in base if k != 'preset')})")
         base[key] = value
     return Features(**base)
 
@@ -338,6 +352,12 @@ def apply_overrides(case: Case, preset: Optional[str] = None, settings: Optional
 # Validation
 
 BYTES_PER_PARTICLE = 400  # generous: fields, sorted copies and the wall layers
+# physical bounds that keep every derived number (particle counts, c^2, rho c^2) finite
+MAX_SIZE = 1.0e4          # m, tank length and height
+MIN_DX = 1.0e-6           # m
+MAX_SOUND_SPEED = 1.0e5   # m/s
+DENSITY_RANGE = (1.0e-2, 1.0e5)   # kg/m^3
+PERIOD_RANGE = (1.0e-3, 1.0e6)    # s, tank motion
 
 
 def _check(ok: bool, message: str):
@@ -355,6 +375,48 @@ def _fraction_range(value, where, lo, hi):
            f"{where}: must lie in [{lo}, {hi}], got {value!r}")
 
 
+def _is_number(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _check_field_types(obj, where: str, shown: Optional[dict] = None) -> None:
+    """Each field of a settings dataclass has its declared type, and a number is finite: a
+    wrong type or NaN in a case file is refused here instead of failing in a comparison.
+    `shown` maps a field to the name the case file uses (phase -> phase_deg)."""
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        kind = str(f.type)
+        if kind.startswith("Optional[") and value is None:
+            continue
+        kind = kind.removeprefix("Optional[").removesuffix("]")
+        name = f"{where}.{(shown or {}).get(f.name, f.name)}"
+        if kind == "float":
+            _check(_is_number(value) and math.isfinite(value), f"{name}: must be a finite number, got {value!r}")
+        elif kind == "int":
+            _check(isinstance(value, int) and not isinstance(value, bool), f"{name}: must be an integer, got {value!r}")
+        elif kind == "bool":
+            _check(isinstance(value, bool), f"{name}: must be on or off (true/false), got {value!r}")
+        elif kind == "str":
+            _check(isinstance(value, str), f"{name}: must be a string, got {value!r}")
+
+
+def _check_case_types(case: Case) -> None:
+    for obj, where in [(case.tank, "tank"), (case.fluid, "fluid"), (case.numerics, "numerics"),
+                       (case.features, "features")]:
+        _check_field_types(obj, where)
+    for key, items in (("fluid_block", case.fluid_blocks), ("baffle", case.baffles), ("probe", case.probes)):
+        for i, item in enumerate(items):
+            _check_field_types(item, f"{key}[{i}]")
+    for key in ("surge", "pitch"):
+        h = getattr(case.motion, key)
+        if h is not None:
+            shown = {"phase": "phase_deg", **({"amplitude": "amplitude_deg"} if key == "pitch" else {})}
+            _check_field_types(h, f"motion.{key}", shown)
+    for i, value in enumerate(case.motion.centre):
+        _check(_is_number(value) and math.isfinite(value),
+               f"motion.centre[{i}]: must be a finite number of m, got {value!r}")
+
+
 def estimate_particles(case: Case) -> int:
     dx = case.numerics.dx
     fluid = sum(b.height * (block_x_max(b, case.tank) - b.x_min) for b in case.fluid_blocks) / dx**2
@@ -370,11 +432,15 @@ def wall_rows(h_factor: float) -> int:
 
 def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     """Raise CaseError naming the first bad field; return the case unchanged otherwise."""
+    _check_case_types(case)
     L, H = case.tank.length, case.tank.height
     _positive(L, "tank.length", "m")
     _positive(H, "tank.height", "m")
+    _check(L <= MAX_SIZE, f"tank.length: must lie in (0, {MAX_SIZE:g}] m, got {L!r}")
+    _check(H <= MAX_SIZE, f"tank.height: must lie in (0, {MAX_SIZE:g}] m, got {H!r}")
     n = case.numerics
     _positive(n.dx, "numerics.dx", "m")
+    _check(n.dx >= MIN_DX, f"numerics.dx: must be at least {MIN_DX:g} m, got {n.dx!r}")
     _positive(n.t_end, "numerics.t_end", "s")
     _fraction_range(n.h_factor, "numerics.h_factor", 1.0, 2.0)
     _fraction_range(n.cfl, "numerics.cfl", 0.01, 1.0)
@@ -386,7 +452,9 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _fraction_range(n.snapshot_interval, "numerics.snapshot_interval", 0.0, math.inf)
     if n.sound_speed is not None:
         _positive(n.sound_speed, "numerics.sound_speed", "m/s")
-    _positive(case.fluid.density, "fluid.density", "kg/m^3")
+        _check(n.sound_speed <= MAX_SOUND_SPEED,
+               f"numerics.sound_speed: must lie in (0, {MAX_SOUND_SPEED:g}] m/s, got {n.sound_speed!r}")
+    _fraction_range(case.fluid.density, "fluid.density", *DENSITY_RANGE)
     _fraction_range(case.fluid.viscosity, "fluid.viscosity", 0.0, 1.0)
     _fraction_range(case.fluid.gravity, "fluid.gravity", 0.0, 1000.0)
 
@@ -419,6 +487,9 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
         if h is None:
             continue
         _positive(h.period, f"motion.{key}.period", "s")
+        _check(PERIOD_RANGE[0] <= h.period <= PERIOD_RANGE[1],
+               f"motion.{key}.period: must lie in [{PERIOD_RANGE[0]:g}, {PERIOD_RANGE[1]:g}] s "
+               f"(omega in [{2 * math.pi / PERIOD_RANGE[1]:.3g}, {2 * math.pi / PERIOD_RANGE[0]:.4g}] rad/s), got {h.period!r}")
         _check(math.isfinite(h.amplitude), f"motion.{key}.amplitude: must be finite")
         if key == "pitch":
             _check(abs(h.amplitude) <= math.radians(45),

@@ -110,15 +110,15 @@ def _remove(path: str) -> None:
         pass
 
 
-def estimated_results_bytes(case: Case) -> int:
+def estimated_results_bytes(case: Case) -> float:
     """About how large results.h5 grows: snapshots of every fluid particle plus the probes."""
     from ..settings import block_x_max
     n = case.numerics
     fluid = sum(b.height * (block_x_max(b, case.tank) - b.x_min) for b in case.fluid_blocks) / n.dx**2
-    snapshots = int(n.t_end / n.snapshot_interval) + 1 if n.snapshot_interval > 0 else 0
-    samples = int(n.t_end / n.probe_interval) + 1
+    snapshots = n.t_end / n.snapshot_interval + 1 if n.snapshot_interval > 0 else 0
+    samples = n.t_end / n.probe_interval + 1
     size = snapshots * fluid * BYTES_PER_SNAPSHOT_PARTICLE + samples * len(case.probes) * BYTES_PER_PROBE_SAMPLE
-    return int(SPACE_MARGIN * size)
+    return SPACE_MARGIN * size   # a float: a tiny interval makes it inf, which no disk holds
 
 
 def _check_writable(folder: str) -> None:
@@ -130,8 +130,10 @@ def _check_writable(folder: str) -> None:
             f.write(b"x")
             f.flush()
             os.fsync(f.fileno())
-    except OSError as err:
-        raise OutputRefused(f"--out {folder}: cannot write there ({err.strerror or err}); choose another --out")
+    except (OSError, ValueError) as err:   # ValueError: a NUL in the path (from a case name)
+        reason = getattr(err, "strerror", None) or err
+        shown = folder if folder.isprintable() else repr(folder)
+        raise OutputRefused(f"--out {shown}: cannot write there ({reason}); choose another --out")
 
 
 def _check_space(folder: str, case: Case) -> None:
@@ -158,7 +160,7 @@ def _check_not_open_elsewhere(results: str) -> None:
 
 def claim_output(folder: str, case: Case, overwrite: bool = False) -> OutputLock:
     """Check the folder and take its lock; raise OutputRefused with one line otherwise."""
-    if os.path.exists(folder) and not os.path.isdir(folder):
+    if "\0" not in folder and os.path.exists(folder) and not os.path.isdir(folder):
         raise OutputRefused(f"--out {folder}: is a file, not a folder; choose another --out")
     _check_writable(folder)
     lock = OutputLock(folder)
