@@ -5,6 +5,9 @@ a baffle), keeps every density within `density_bound` of rho0 and keeps its kine
 below the potential energy of lifting the whole fill by the tank height (bounded energy).
 A survivor also reports its drifts: volume, density, energy, centre of mass, and the
 density consistency of Simulation.density_consistency.
+
+`soak` runs a long case (tools/soak.py) and reports what it kept: particles lost, drifts of
+volume and centre of mass, the density consistency, the extreme pressures and the wall time.
 """
 from __future__ import annotations
 
@@ -27,6 +30,14 @@ class Survival:
     consistency: dict = field(default_factory=dict)  # Simulation.density_consistency() at the end
 
 
+def check_times(t_end: float, every: float):
+    """every, 2 every, ... up to and ending at t_end."""
+    t = 0.0
+    while t < t_end - 1e-12:
+        t = min(t + every, t_end)
+        yield t
+
+
 def survives(case: Case, check_every: float = 0.1, density_bound: float = 0.1) -> Survival:
     """Run `case` to its t_end, checking the state every `check_every` seconds."""
     from .simulation import Simulation, SimulationUnstable
@@ -40,9 +51,7 @@ def survives(case: Case, check_every: float = 0.1, density_bound: float = 0.1) -
     volume0 = np.sum(mass / sim.densities())
     energy0 = sim.energy()["total"]
     centre0 = sim.centre_of_mass()[1]
-    t = 0.0
-    while t < case.numerics.t_end - 1e-12:
-        t = min(t + check_every, case.numerics.t_end)
+    for t in check_times(case.numerics.t_end, check_every):
         try:
             sim.advance_to(t)
         except SimulationUnstable as e:
@@ -59,3 +68,61 @@ def survives(case: Case, check_every: float = 0.1, density_bound: float = 0.1) -
                     energy_drift=float((sim.energy()["total"] - energy0) / energy_scale),
                     centre_drift=float(sim.centre_of_mass()[1] - centre0),
                     consistency=sim.density_consistency())
+
+
+@dataclass
+class Soak:
+    """What a long run kept (tools/soak.py): nothing may be lost, drifts should stay small."""
+    case: str
+    t_end: float
+    reached: float                 # s; below t_end when the run stopped
+    status: str                    # "finished" or "unstable: ..."
+    particles: int
+    particles_lost: int            # outside the tank or non-finite at the end (an unstable run: all)
+    volume_drift: float            # sum(m / rho) / its start value - 1
+    centre_drift: tuple            # (x, y) centre-of-mass change, m
+    consistency: dict              # Simulation.density_consistency() at the end
+    pressure_probes: dict          # probe name -> (min, max) Pa over the run
+    particle_pressure: tuple       # (min, max) Pa over the checks
+    wall_time: float               # s, stepping only
+    setup_time: float              # s, set-up and compilation
+    steps: int
+
+
+def _particles_lost(sim) -> int:
+    """Particles outside the tank (beyond the repulsive row) or with a non-finite state."""
+    x, rho = sim.positions(), sim.densities()
+    e = sim.case.numerics.dx
+    L, H = sim.case.tank.length, sim.case.tank.height
+    inside = (x[:, 0] >= -e) & (x[:, 0] <= L + e) & (x[:, 1] >= -e) & (x[:, 1] <= H + e)
+    return int(np.sum(~(inside & np.isfinite(x).all(axis=1) & np.isfinite(rho))))
+
+
+def soak(case: Case, check_every: float = 0.5, progress=None) -> Soak:
+    """Run `case` to its t_end, checking the particles every `check_every` seconds."""
+    from .simulation import Simulation, SimulationUnstable
+    sim = Simulation(case)
+    mass = sim.masses()
+    volume0 = np.sum(mass / sim.densities())
+    p_low, p_high = np.inf, -np.inf
+    status = "finished"
+    for t in check_times(case.numerics.t_end, check_every):
+        try:
+            sim.advance_to(t)
+        except SimulationUnstable as e:
+            status = f"unstable: {e}"
+            break
+        p = sim.pressures()
+        p_low, p_high = min(p_low, float(p.min())), max(p_high, float(p.max()))
+        if progress is not None:
+            progress(sim)
+    stats = sim.stats()
+    probes = {p.name: (float(np.min(v)), float(np.max(v))) for p in case.probes if p.kind == "pressure"
+              for v in [sim.probe(p.name)[1]] if len(v)}
+    lost = _particles_lost(sim) if status == "finished" else sim.solver.fluid.n
+    return Soak(case=case.name, t_end=case.numerics.t_end, reached=sim.t, status=status,
+                particles=sim.solver.fluid.n, particles_lost=lost,
+                volume_drift=float(np.sum(mass / sim.densities()) / volume0 - 1),
+                centre_drift=tuple(stats["centre_of_mass_drift"]), consistency=stats.get("density_consistency", {}),
+                pressure_probes=probes, particle_pressure=(p_low, p_high), wall_time=sim.wall_time,
+                setup_time=sim.setup_time, steps=sim.steps)

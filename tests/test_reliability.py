@@ -210,3 +210,14 @@ def test_running_out_of_space_mid_run_keeps_a_readable_file(tmp_path):
         assert 5 <= len(snaps) < 200
         for name in snaps:
             assert np.all(np.isfinite(snaps[name]["density"][:]))
+
+
+# --------------------------------------------------------------------------- soak
+
+def test_the_soak_measure_reports_a_short_run(tmp_path):
+    from taichi_slosh.registry import load_case
+    from taichi_slosh.stability import soak
+    s = soak(load_case(tiny_case(tmp_path, t_end=0.05)), check_every=0.02)
+    assert s.status == "finished" and s.reached == pytest.approx(0.05) and s.steps > 10
+    assert s.particles_lost == 0 and abs(s.volume_drift) < 1e-3 and s.consistency["particles"] > 0
+    assert s.particle_pressure[1] > 500    # Pa, about rho g h at the bottom of the 0.1 m fill

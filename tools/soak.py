@@ -1,0 +1,125 @@
+"""Soak runs: the paper's long cases at their default resolutions with the default preset, to
+40 s (`pitch` to 20 s), and what each kept; writes docs/reliability.md and a JSON beside it.
+
+    python tools/soak.py                      # the full soak: over an hour on 2 CPU cores
+    python tools/soak.py --t-end 0.5 --out /tmp/soak.md   # a smoke run, labelled as such
+
+Per case: particles lost (must be 0), the drift of the volume sum(m / rho) and of the centre
+of mass, the density consistency |sum_j m_j W_ij / rho_i - 1| at the end, the extreme wall
+pressures (pressure probes) and particle pressures, and the wall time.
+"""
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+
+import taichi_slosh as ts  # noqa: E402
+from taichi_slosh.settings import DEFAULT_PRESET, apply_overrides  # noqa: E402
+from taichi_slosh.stability import Soak, soak  # noqa: E402
+
+SOAK_CASES = {"surge": 40.0, "surge_t13": 40.0, "baffle_d40": 40.0, "pitch_pressure_8deg": 40.0, "pitch": 20.0}
+PAGE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "reliability.md")
+
+
+def soak_case(name: str, t_end: float, check_every: float) -> Soak:
+    """The registered case at its own dx with the default preset, no snapshots, to t_end."""
+    case = apply_overrides(ts.load_case(name), preset=DEFAULT_PRESET,
+                           settings={"numerics.t_end": t_end, "numerics.snapshot_interval": 0.0})
+    last = [time.perf_counter()]
+
+    def progress(sim):
+        if time.perf_counter() - last[0] > 60:
+            last[0] = time.perf_counter()
+            print(f"  {name}: t = {sim.t:.2f} / {t_end:g} s, {sim.wall_time:.0f} s", flush=True)
+    return soak(case, check_every=min(check_every, t_end), progress=progress)
+
+
+def git(*args) -> str:
+    try:
+        return subprocess.run(["git", *args], capture_output=True, text=True,
+                              cwd=os.path.dirname(os.path.abspath(__file__))).stdout.strip()
+    except OSError:
+        return ""
+
+
+def git_commit() -> str:
+    dirty = " with uncommitted changes" if git("status", "--porcelain", "--untracked-files=no") else ""
+    return (git("rev-parse", "--short", "HEAD") or "?") + dirty
+
+
+def pressure_text(s: Soak) -> str:
+    probes = ", ".join(f"{k} {lo:.0f}..{hi:.0f}" for k, (lo, hi) in s.pressure_probes.items())
+    return probes or "-"
+
+
+def page(soaks: list[Soak], args, smoke: bool) -> str:
+    head = "Smoke run (NOT the soak)" if smoke else "Soak runs"
+    lines = [f"# Reliability: {head.lower()}", "",
+             "Written by `tools/soak.py`; every number below comes from the run it names.", "",
+             f"- command: `python tools/soak.py{' --t-end ' + format(args.t_end, 'g') if args.t_end else ''}"
+             f"{' --cases ' + ' '.join(args.cases) if args.cases != list(SOAK_CASES) else ''}`",
+             f"- commit {git_commit()}, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
+             f"{platform.machine()} with {os.cpu_count()} CPU cores, preset `{DEFAULT_PRESET}`, "
+             "each case at the dx of its case file", ""]
+    if smoke:
+        lines += [f"**This is a smoke run to t_end = {args.t_end:g} s, not the 40 s soak**: it shows that the tool "
+                  "works, not that long runs keep their particles. Run `python tools/soak.py` for the soak.", ""]
+    lines += ["| case | t_end (s) | reached (s) | particles | lost | volume drift | centre of mass drift x, y (mm) "
+              "| density consistency mean / p99 | wall pressure probes min..max (Pa) | particle pressure min..max (Pa) "
+              "| steps | wall time (s) |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for s in soaks:
+        c = s.consistency or {}
+        consistency = f"{c['mean']:.2%} / {c['p99']:.2%}" if c.get("particles") else "-"
+        lines.append(f"| {s.case} | {s.t_end:g} | {s.reached:.4g} | {s.particles} | {s.particles_lost} "
+                     f"| {s.volume_drift:+.2e} | {1000 * s.centre_drift[0]:+.2f}, {1000 * s.centre_drift[1]:+.2f} "
+                     f"| {consistency} | {pressure_text(s)} | {s.particle_pressure[0]:.0f}..{s.particle_pressure[1]:.0f} "
+                     f"| {s.steps} | {s.wall_time:.0f} |")
+    failed = [s for s in soaks if s.particles_lost or s.status != "finished"]
+    lines += ["", "Lost: particles outside the tank or with a non-finite state at the end (a run that "
+              "turned unstable counts all). Volume: sum(m / rho) against its start. Density consistency: "
+              "`Simulation.density_consistency()` at the end, over particles with a complete support. "
+              "Particle pressures: extremes over checks every "
+              f"{min([args.check_every] + [s.t_end for s in soaks]):g} s.", ""]
+    lines.append("All cases kept every particle." if not failed else
+                 "Runs that lost particles or stopped: " + "; ".join(f"{s.case}: {s.status}" for s in failed))
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--t-end", type=float, help="end time for every case (a smoke run); default: the soak's")
+    p.add_argument("--cases", nargs="+", default=list(SOAK_CASES), choices=list(SOAK_CASES))
+    p.add_argument("--check-every", type=float, default=0.5, help="s between particle checks")
+    p.add_argument("--out", default=PAGE, help="the page to write (a .json lands beside it)")
+    args = p.parse_args(argv)
+    smoke = args.t_end is not None and any(args.t_end < SOAK_CASES[c] for c in args.cases)
+    soaks = []
+    for name in args.cases:
+        t_end = args.t_end or SOAK_CASES[name]
+        print(f"{name}: to {t_end:g} s", flush=True)
+        soaks.append(soak_case(name, t_end, args.check_every))
+        s = soaks[-1]
+        print(f"  {s.status}, {s.particles_lost} of {s.particles} lost, volume {s.volume_drift:+.2e}, "
+              f"{s.wall_time:.0f} s", flush=True)
+        write(args.out, soaks, args, smoke)   # after each case: a long soak keeps what it did
+    return 1 if any(s.particles_lost or s.status != "finished" for s in soaks) else 0
+
+
+def write(path: str, soaks: list[Soak], args, smoke: bool) -> None:
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(page(soaks, args, smoke))
+    with open(os.path.splitext(path)[0] + ".json", "w") as f:
+        json.dump({"smoke": smoke, "runs": [dataclasses.asdict(s) for s in soaks]}, f, indent=1, default=float)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
