@@ -147,12 +147,16 @@ def run_case(case, args, signals: StopSignals) -> int:
               file=sys.stderr)
         return EXIT_BAD_INPUT
     from .output.results import ResultsWriter
-    from .simulation import Simulation
+    from .simulation import Simulation, SimulationUnstable
 
     quiet = args.quiet
     say = (lambda *a: None) if quiet else (lambda *a: print(*a, flush=True))
     say(f"case {case.name}: {case.description}")
-    sim = Simulation(case, arch=args.arch)
+    try:
+        sim = Simulation(case, arch=args.arch)
+    except SimulationUnstable as err:   # non-finite at t = 0, before anything is written
+        print(f"error: unstable: {err}", file=sys.stderr)
+        return EXIT_UNSTABLE
     st = sim.stats(consistency=False)
     say(f"  {st['fluid_particles']} fluid + {st['virtual_particles']} virtual particles, dx = {case.numerics.dx:g} m, "
         f"c = {sim.sound_speed:.3g} m/s, preset {case.features.label}, terms: {', '.join(st['compiled_terms'])}")

@@ -430,6 +430,14 @@ def wall_rows(h_factor: float) -> int:
     return max(1, math.ceil(2.0 * h_factor - 1.0 - 1e-9))
 
 
+def _check_blocks_apart(case: Case) -> None:
+    """Blocks all rest on the bottom: two that share an x range would double the liquid."""
+    spans = sorted((b.x_min, block_x_max(b, case.tank), i) for i, b in enumerate(case.fluid_blocks))
+    for (lo_a, hi_a, a), (lo_b, hi_b, b) in zip(spans, spans[1:]):
+        _check(lo_b >= hi_a - 1e-12, f"fluid_block[{max(a, b)}]: x range [{lo_b:g}, {hi_b:g}] m overlaps "
+               f"fluid_block[{min(a, b)}]'s [{lo_a:g}, {hi_a:g}] m; blocks stand side by side on the bottom")
+
+
 def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     """Raise CaseError naming the first bad field; return the case unchanged otherwise."""
     _check_case_types(case)
@@ -476,6 +484,10 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
         across = b.height / n.dx
         _check(across >= 6, f"numerics.dx: {n.dx} m gives {across:.1f} particles across {where}.height = "
                f"{b.height} m; need at least 6, so dx <= {b.height / 6:.4g} m")
+    _check_blocks_apart(case)
+    _check(case.fluid.gravity > 0 or case.motion.moving or n.sound_speed is not None,
+           "fluid.gravity: must be > 0 m/s^2 for a tank at rest, or give numerics.sound_speed "
+           "(Eq. 9 takes the sound speed from gravity and the tank's motion)")
     for i, b in enumerate(case.baffles):
         where = f"baffle[{i}]"
         _positive(b.height, f"{where}.height", "m")
