@@ -271,14 +271,23 @@ def run_steps(case, steps: int = STEPS) -> None:
     """Run `steps` steps; raise Finding on an instability, a NaN or a particle lost."""
     import numpy as np
     from taichi_slosh.simulation import Simulation, SimulationUnstable
+    from taichi_slosh.output.results import ResultsWriter
     case.numerics.precision = "f64"   # one Taichi initialisation per process
-    sim = Simulation(case)
-    n0 = sim.solver.fluid.n
     try:
-        for _ in range(steps):
-            sim.step()
+        sim = Simulation(case)
     except SimulationUnstable as err:
-        raise Finding("run", f"unstable within {steps} steps: {err}")
+        raise Finding("run", f"unstable at set-up: {err}")
+    n0 = sim.solver.fluid.n
+    with tempfile.TemporaryDirectory() as tmp:   # the CLI's writer too: probe names, snapshots
+        writer = ResultsWriter(os.path.join(tmp, "results.h5"), sim)
+        sim.listeners.append(writer)
+        try:
+            while sim.steps < steps:   # one step at a time, probes and snapshots sampled
+                sim.advance_to(sim.t + max(sim.dt, 1e-9))
+        except SimulationUnstable as err:
+            raise Finding("run", f"unstable within {steps} steps: {err}")
+        finally:
+            writer.close("finished", sim.stats(consistency=False))
     x, rho = sim.positions(), sim.densities()
     L, H = case.tank.length, case.tank.height
     if len(x) != n0 or not (np.all(np.isfinite(x)) and np.all(np.isfinite(rho))):
