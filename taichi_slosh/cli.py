@@ -17,7 +17,8 @@ import time
 
 import numpy as np
 
-from .output.safety import OutputFailed, OutputRefused, RunStopped, StopSignals, claim_output, exit_code_for
+from .output.safety import (OutputFailed, OutputRefused, RunStopped, StopSignals, claim_output, exit_code_for,
+                            writer_of)
 from .settings import PRESETS, CaseError, apply_overrides, parse_value, validate
 
 EXIT_BAD_INPUT, EXIT_UNSTABLE, EXIT_OUTPUT_FAILED, EXIT_INTERRUPTED = 2, 3, 4, 130
@@ -133,6 +134,11 @@ def plot_main(argv) -> int:
     if not os.path.isfile(path):
         print(f"error: plot: no results file at {path}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    writer = writer_of(os.path.dirname(path) or ".")
+    if writer is not None:   # HDF5 locks the file while it is written: it would not open
+        print(f"error: plot: {path} is being written by a running case (pid {writer}); plot it when that run ends",
+              file=sys.stderr)
+        return EXIT_BAD_INPUT
     from .output.figures import plot_results
     for f in plot_results(path, os.path.dirname(path) or ".", times=args.times):
         print(f)
@@ -167,6 +173,7 @@ def run_case(case, args, signals: StopSignals) -> int:
     except OutputFailed as err:
         return report_output_failure(err)
     sim.listeners.append(writer)
+    signals.deferred = True   # from here a signal stops the run between steps, never mid-write
 
     recorder = None
     if args.frames or args.video:
@@ -178,6 +185,7 @@ def run_case(case, args, signals: StopSignals) -> int:
 
     if args.show:
         from .output.interactive import show
+        signals.deferred = False   # the window's loop does not poll: a signal stops it at once
         try:
             show(sim, field=args.frame_field)
         except RuntimeError as err:
@@ -206,7 +214,6 @@ def run_case(case, args, signals: StopSignals) -> int:
                 f"{rate:.3g} particle-steps/s")
 
     started = time.perf_counter()
-    signals.deferred = True   # from here a signal stops the run between steps, never mid-write
     status, code = step_to_end(sim, recorder, progress)
     stats = sim.stats()
     if recorder is not None:

@@ -348,8 +348,11 @@ def fuzz(examples: int, max_runs: int, seed: int):
             key = f"{f.kind}: {re.sub(r'[-+]?[0-9.]+(e[-+]?[0-9]+)?', 'N', f.detail)[:200]}"
             findings.setdefault(key, {"kind": f.kind, "detail": f.detail, "count": 0, "case": text})
             findings[key]["count"] += 1
-            return
-        counts[outcome] += 1
+        else:
+            counts[outcome] += 1
+        if sum(counts.values()) % 200 == 0:
+            print(f"  {sum(counts.values())} files, {time.perf_counter() - started:.0f} s: "
+                  + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())), flush=True)
 
     one()
     return counts, findings, time.perf_counter() - started

@@ -103,6 +103,11 @@ def _lock_owner(path: str) -> Optional[int]:
     return pid
 
 
+def writer_of(folder: str) -> Optional[int]:
+    """The pid of the run writing `folder`, or None."""
+    return _lock_owner(os.path.join(folder, LOCK_NAME))
+
+
 def _remove(path: str) -> None:
     try:
         os.remove(path)
