@@ -358,6 +358,7 @@ MIN_DX = 1.0e-6           # m
 MAX_SOUND_SPEED = 1.0e5   # m/s
 DENSITY_RANGE = (1.0e-2, 1.0e5)   # kg/m^3
 PERIOD_RANGE = (1.0e-3, 1.0e6)    # s, tank motion
+MIN_INTERVAL = 1.0e-6             # s, probe and snapshot intervals: a denormal is 0 once Taichi runs (FTZ)
 
 
 def _check(ok: bool, message: str):
@@ -457,7 +458,11 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _fraction_range(n.density_variation, "numerics.density_variation", 1e-4, 0.1)
     _check(n.precision in ("f32", "f64"), f"numerics.precision: must be f32 or f64, got {n.precision!r}")
     _positive(n.probe_interval, "numerics.probe_interval", "s")
+    _check(n.probe_interval >= MIN_INTERVAL,
+           f"numerics.probe_interval: must be at least {MIN_INTERVAL:g} s, got {n.probe_interval!r}")
     _fraction_range(n.snapshot_interval, "numerics.snapshot_interval", 0.0, math.inf)
+    _check(n.snapshot_interval == 0 or n.snapshot_interval >= MIN_INTERVAL,
+           f"numerics.snapshot_interval: must be 0 (none) or at least {MIN_INTERVAL:g} s, got {n.snapshot_interval!r}")
     if n.sound_speed is not None:
         _positive(n.sound_speed, "numerics.sound_speed", "m/s")
         _check(n.sound_speed <= MAX_SOUND_SPEED,

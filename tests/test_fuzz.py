@@ -70,7 +70,9 @@ FOUND = [
     (with_(fluid={"gravity": 0.0}), "fluid.gravity"),                                   # c = 0: NaN at t = 0
     (with_(fluid_block=[{"height": 0.1}, {"height": 0.08, "x_min": 0.2}]), "fluid_block[1]"),   # doubled liquid
     (with_(tank={"length": 0.4, "height": 0.3, "a b": 1}), "tank.'a b'"),
-    (with_(numerics={"dx": 0.01, "t_end": 0.1, "snapshot_interval": 5e-324}), "--out"),  # inf bytes
+    (with_(numerics={"dx": 0.01, "t_end": 0.1, "snapshot_interval": 1e-300}),             # every step
+     "numerics.snapshot_interval"),
+    (with_(numerics={"dx": 0.01, "t_end": 1e6, "snapshot_interval": 1e-6}), "--out"),     # 1e13 bytes
 ]
 
 
