@@ -155,11 +155,16 @@ def test_too_little_free_space_is_refused_before_the_run(tmp_path, capsys, monke
     # Ctrl-C then more signals while it flushes: the first decides, the file stays whole
     ((signal.SIGINT, signal.SIGINT, signal.SIGHUP, signal.SIGINT), 130),
 ])
-def test_a_stop_signal_flushes_the_results(tmp_path, signals, code):
+def test_a_stop_signal_flushes_the_results(tmp_path, signals, code, capsys):
     out = tmp_path / "run"
-    proc = start_cli(tiny_case(tmp_path, t_end=60.0), "--out", str(out))
+    case = tiny_case(tmp_path, t_end=60.0)
+    proc = start_cli(case, "--out", str(out))
     try:
         wait_for_stepping(proc)
+        # a second run into the folder being written is refused (it used to compile, then
+        # end in BlockingIOError)
+        assert main([case, "--out", str(out), "--overwrite"]) == 2
+        assert f"another run (pid {proc.pid})" in capsys.readouterr().err
         for s in signals:
             proc.send_signal(s)
             time.sleep(0.02)
