@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 import os
 from dataclasses import dataclass, field
 from typing import Any, Optional
@@ -367,17 +368,17 @@ def _check(ok: bool, message: str):
 
 
 def _positive(value, where, unit):
-    _check(isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-           and value > 0, f"{where}: must be a positive number of {unit}, got {value!r}")
+    _check(_is_number(value) and math.isfinite(value) and value > 0,
+           f"{where}: must be a positive number of {unit}, got {value!r}")
 
 
 def _fraction_range(value, where, lo, hi):
-    _check(isinstance(value, (int, float)) and not isinstance(value, bool) and lo <= value <= hi,
-           f"{where}: must lie in [{lo}, {hi}], got {value!r}")
+    _check(_is_number(value) and lo <= value <= hi, f"{where}: must lie in [{lo}, {hi}], got {value!r}")
 
 
 def _is_number(value) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool)
+    """A real number, numpy scalars included (Python code may set fields from arrays)."""
+    return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
 def _check_field_types(obj, where: str, shown: Optional[dict] = None) -> None:
@@ -394,7 +395,8 @@ def _check_field_types(obj, where: str, shown: Optional[dict] = None) -> None:
         if kind == "float":
             _check(_is_number(value) and math.isfinite(value), f"{name}: must be a finite number, got {value!r}")
         elif kind == "int":
-            _check(isinstance(value, int) and not isinstance(value, bool), f"{name}: must be an integer, got {value!r}")
+            _check(isinstance(value, numbers.Integral) and not isinstance(value, bool),
+                   f"{name}: must be an integer, got {value!r}")
         elif kind == "bool":
             _check(isinstance(value, bool), f"{name}: must be on or off (true/false), got {value!r}")
         elif kind == "str":
