@@ -23,6 +23,7 @@ import tempfile
 import time
 import traceback
 from collections import Counter
+from typing import Optional
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
@@ -95,7 +96,9 @@ def case_dicts(draw) -> dict:
                        finite(1e-4, 1.0)))
     case = {"name": draw(v.mostly(NAMES, st.text(max_size=12))), "description": draw(st.text(max_size=20)),
             "tank": draw(v.table({"length": st.just(length), "height": st.just(height)}, {})),
-            "fluid_block": draw(st.lists(fluid_block(v, L, fill), min_size=1, max_size=2)),
+            "fluid_block": draw(st.one_of(st.lists(fluid_block(v, L, fill), min_size=1, max_size=1),
+                                          side_by_side(v, L, fill),
+                                          st.lists(fluid_block(v, L, fill), min_size=2, max_size=2))),
             "numerics": draw(numerics(v, dx))}
     for key, strategy in (("baffle", st.lists(baffle(v, L, H), min_size=1, max_size=2)),
                           ("probe", st.lists(probe(v, L, H), min_size=1, max_size=3)),
@@ -120,6 +123,13 @@ def fluid_block(v, L, fill):
                     {"wave_amplitude": v.number(-0.2 * fill, 0.2 * fill),
                      "wave_mode": v.mostly(st.integers(1, 4), st.integers(-3, 0), ODD_NUMBERS)})
     return st.one_of(still, dam_break)
+
+
+def side_by_side(v, L, fill):
+    """Two dam-break columns meeting at x = split (the last list may overlap: refused)."""
+    def pair(split, left, right):
+        return [{"height": left, "x_max": split * L}, {"height": right, "x_min": split * L}]
+    return st.builds(pair, finite(0.2, 0.8), v.number(0.5 * fill, fill), v.number(0.5 * fill, fill))
 
 
 def baffle(v, L, H):
@@ -297,8 +307,15 @@ def run_steps(case, steps: int = STEPS) -> None:
         raise Finding("run", f"a particle left the tank within {steps} steps")
 
 
-def check_case_text(text: str, run: bool = True) -> str:
-    """"refused", "ran" or "accepted" (valid, not run); raise Finding otherwise."""
+def refused_field(message: str) -> str:
+    """The field a refusal names, indices dropped: fluid_block[].height, --out."""
+    head = "--out" if message.startswith("--out ") else message.split(": ", 1)[0]
+    return re.sub(r"\[\d+\]", "[]", head)
+
+
+def check_case_text(text: str, run: bool = True, refusals: Optional[Counter] = None) -> str:
+    """"refused", "ran" or "accepted" (valid, not run); raise Finding otherwise. A refusal's
+    field is counted in `refusals`."""
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "case.toml")
         with open(path, "w", encoding="utf-8") as f:
@@ -307,6 +324,8 @@ def check_case_text(text: str, run: bool = True) -> str:
             case = validated_case(path, os.path.join(tmp, "out"))
         except (CaseError, OutputRefused) as err:
             check_refusal(err)
+            if refusals is not None:
+                refusals[refused_field(str(err))] += 1
             return "refused"
         except Exception as err:
             raise Finding("crash", f"validation raised {crash_signature(err)}")
@@ -333,7 +352,7 @@ def crash_signature(err: BaseException) -> str:
 def fuzz(examples: int, max_runs: int, seed: int):
     """Draw `examples` case files; return (counts, findings by signature, seconds)."""
     from hypothesis import HealthCheck, given, seed as hypothesis_seed, settings
-    counts, findings = Counter(), {}
+    counts, findings, refusals = Counter(), {}, Counter()
     started = time.perf_counter()
 
     @hypothesis_seed(seed)
@@ -342,7 +361,7 @@ def fuzz(examples: int, max_runs: int, seed: int):
     def one(data):
         text = to_toml(data)
         try:
-            outcome = check_case_text(text, run=counts["ran"] < max_runs)
+            outcome = check_case_text(text, run=counts["ran"] < max_runs, refusals=refusals)
         except Finding as f:
             counts[f.kind] += 1
             key = f"{f.kind}: {re.sub(r'[-+]?[0-9.]+(e[-+]?[0-9]+)?', 'N', f.detail)[:200]}"
@@ -355,10 +374,10 @@ def fuzz(examples: int, max_runs: int, seed: int):
                   + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())), flush=True)
 
     one()
-    return counts, findings, time.perf_counter() - started
+    return counts, findings, refusals, time.perf_counter() - started
 
 
-def write_report(path: str, counts: Counter, findings: dict, seconds: float, args) -> None:
+def write_report(path: str, counts: Counter, findings: dict, refusals: Counter, seconds: float, args) -> None:
     total = sum(counts.values())
     lines = [f"# Fuzzed case files: {total} examples (seed {args.seed})", "",
              f"`python tools/fuzz.py --examples {args.examples} --max-runs {args.max_runs} --seed {args.seed}`, "
@@ -367,7 +386,11 @@ def write_report(path: str, counts: Counter, findings: dict, seconds: float, arg
     for key in ("refused", "ran", "accepted", "message", "crash", "run"):
         lines.append(f"| {key} | {counts.get(key, 0)} |")
     lines += ["", "refused: one line naming a field (exit 2); ran: 20 steps, no NaN, no particle lost; "
-              "accepted: valid, not run (beyond --max-runs); message / crash / run: failures.", ""]
+              "accepted: valid, not run (beyond --max-runs); message / crash / run: failures.", "",
+              f"Refusals by the field named ({len(refusals)} fields; the 25 most frequent):", "",
+              "| field | files |", "|---|---|"]
+    lines += [f"| `{field}` | {n} |" for field, n in refusals.most_common(25)]
+    lines += [""]
     if not findings:
         lines.append("No failures.")
     for i, f in enumerate(sorted(findings.values(), key=lambda f: -f["count"])):
@@ -376,7 +399,8 @@ def write_report(path: str, counts: Counter, findings: dict, seconds: float, arg
     with open(path, "w", encoding="utf-8") as out:
         out.write("\n".join(lines) + "\n")
     with open(os.path.splitext(path)[0] + ".json", "w", encoding="utf-8") as out:
-        json.dump({"counts": counts, "findings": list(findings.values()), "seconds": seconds}, out, indent=1)
+        json.dump({"counts": counts, "refusals": refusals, "findings": list(findings.values()), "seconds": seconds},
+                  out, indent=1)
 
 
 def main(argv=None) -> int:
@@ -386,8 +410,8 @@ def main(argv=None) -> int:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--report", default=os.path.join("out", "fuzz", "report.md"))
     args = p.parse_args(argv)
-    counts, findings, seconds = fuzz(args.examples, args.max_runs, args.seed)
-    write_report(args.report, counts, findings, seconds, args)
+    counts, findings, refusals, seconds = fuzz(args.examples, args.max_runs, args.seed)
+    write_report(args.report, counts, findings, refusals, seconds, args)
     print(f"{sum(counts.values())} files in {seconds:.0f} s: " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
     print(f"{len(findings)} distinct failures; report {args.report}")
     return 1 if findings else 0
