@@ -1,7 +1,10 @@
 """python -m taichi_slosh CASE [options] | list | plot DIR | resume DIR
 
-Exit codes: 0 done, 2 bad input (before any compilation), 3 unstable run (what was written
-stays readable), 130 interrupted (likewise).
+Exit codes: 0 done; 2 bad input or an output folder that cannot take the run (both before
+any compilation); 3 unstable run (what was written stays readable); 4 the results could not
+be written mid-run (disk full: the file keeps what its last flush wrote); 128 + the signal
+when stopped by one, with the results flushed and status "interrupted": 130 Ctrl-C (SIGINT),
+143 SIGTERM, 129 SIGHUP.
 """
 from __future__ import annotations
 
@@ -12,9 +15,11 @@ import sys
 
 import numpy as np
 
+from .output.safety import (OutputFailed, OutputRefused, RunStopped, StopSignals, claim_output, exit_code_for,
+                            writer_of)
 from .settings import PRESETS, CaseError, apply_overrides, parse_value, validate
 
-EXIT_BAD_INPUT, EXIT_UNSTABLE, EXIT_INTERRUPTED = 2, 3, 130
+EXIT_BAD_INPUT, EXIT_UNSTABLE, EXIT_OUTPUT_FAILED, EXIT_INTERRUPTED = 2, 3, 4, 130
 
 
 def _positive_float(name):
@@ -49,6 +54,7 @@ def run_parser() -> argparse.ArgumentParser:
     p.add_argument("--dx", type=_positive_float("--dx"), help="particle spacing, m")
     p.add_argument("--t-end", type=_positive_float("--t-end"), help="end time, s")
     p.add_argument("--out", help="output folder (default: out/CASE)")
+    p.add_argument("--overwrite", action="store_true", help="replace the results already in the output folder")
     p.add_argument("--precision", choices=("f32", "f64"), help="floating point precision (default f64)")
     p.add_argument("--preset", choices=tuple(PRESETS), help="solver preset")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -108,7 +114,20 @@ def main(argv=None) -> int:
     except CaseError as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    return run_case(case, args)
+    args.out = args.out or os.path.join("out", case.name)
+    try:
+        lock = claim_output(args.out, case, overwrite=args.overwrite)
+    except OutputRefused as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        with StopSignals() as signals:
+            return run_case(case, args, signals)
+    except RunStopped as stop:   # during set-up: nothing written yet
+        print(f"interrupted by {stop} during set-up; nothing was written", file=sys.stderr)
+        return exit_code_for(stop.signum)
+    finally:
+        lock.release()
 
 
 def plot_main(argv) -> int:
@@ -121,29 +140,41 @@ def plot_main(argv) -> int:
     if not os.path.isfile(path):
         print(f"error: plot: no results file at {path}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    writer = writer_of(os.path.dirname(path) or ".")
+    if writer is not None:   # HDF5 locks the file while it is written: it would not open
+        print(f"error: plot: {path} is being written by a running case (pid {writer}); plot it when that run ends",
+              file=sys.stderr)
+        return EXIT_BAD_INPUT
     from .output.figures import plot_results
     for f in plot_results(path, os.path.dirname(path) or ".", times=args.times):
         print(f)
     return 0
 
 
-def run_case(case, args) -> int:
-    out = args.out or os.path.join("out", case.name)
-    os.makedirs(out, exist_ok=True)
+def run_case(case, args, signals: StopSignals) -> int:
+    out = args.out
     from .output.interactive import has_display
     if args.show and not has_display():
         print("error: --show: no display (DISPLAY / WAYLAND_DISPLAY unset); use --frames for offscreen images",
               file=sys.stderr)
         return EXIT_BAD_INPUT
     from .output.results import ResultsWriter
-    from .simulation import Simulation
+    from .simulation import Simulation, SimulationUnstable
 
     say = _say(args.quiet)
     say(f"case {case.name}: {case.description}")
-    sim = Simulation(case, arch=args.arch)
+    try:
+        sim = Simulation(case, arch=args.arch)
+    except SimulationUnstable as err:   # non-finite at t = 0, before anything is written
+        print(f"error: unstable: {err}", file=sys.stderr)
+        return EXIT_UNSTABLE
     _describe(sim, say)
-    writer = ResultsWriter(os.path.join(out, "results.h5"), sim, solver_settings={"arch": args.arch})
+    try:
+        writer = ResultsWriter(os.path.join(out, "results.h5"), sim, solver_settings={"arch": args.arch})
+    except OutputFailed as err:
+        return report_output_failure(err)
     sim.listeners.append(writer)
+    signals.deferred = True   # from here a signal stops the run between steps, never mid-write
     paraview = None
     if case.numerics.snapshot_interval > 0 and not args.no_paraview:
         from .output.paraview import ParaviewWriter
@@ -160,12 +191,17 @@ def run_case(case, args) -> int:
 
     if args.show:
         from .output.interactive import show
+        signals.deferred = False   # the window's loop does not poll: a signal stops it at once
         try:
             show(sim, field=args.frame_field)
         except RuntimeError as err:
             print(f"error: --show: {err}", file=sys.stderr)
             writer.close("interrupted", sim.stats())
             return EXIT_BAD_INPUT
+        except KeyboardInterrupt as stop:
+            writer(sim, "probe")
+            writer.close("interrupted", sim.stats())
+            return exit_code_for(getattr(stop, "signum", 2))
         writer(sim, "probe")
         writer.close("finished", sim.stats())
         return 0
@@ -178,7 +214,7 @@ def run_case(case, args) -> int:
         checkpointer = Checkpointer(out, args.checkpoint_interval, run, writer)
     if recorder is not None:
         recorder.maybe_record(sim)
-    code = _run(sim, out, writer, checkpointer, recorder, args.quiet)
+    code = _run(sim, out, writer, checkpointer, recorder, args.quiet, signals)
     if recorder is not None and args.video:
         from .output.frames import encode_video
         try:
@@ -203,43 +239,40 @@ def _describe(sim, say):
     say(f"  set-up and compilation {sim.setup_time:.2f} s")
 
 
-def _run(sim, out, writer, checkpointer, recorder, quiet) -> int:
+def _run(sim, out, writer, checkpointer, recorder, quiet, signals=None) -> int:
     """Advance to t_end with progress and checkpoints, then close the results, draw the
     probes and print the summary; the exit code."""
     from .output.progress import make_progress
-    from .simulation import SimulationUnstable
     case = sim.case
     progress = make_progress(case.numerics.t_end, sim.solver.fluid.n, quiet)
 
     def after_step(s):
+        if signals is not None:
+            signals.check()
         if recorder is not None:
             recorder.maybe_record(s)
         progress.update(s)
         if checkpointer is not None:
             checkpointer(s)
 
-    status, code = "finished", 0
     try:
-        try:
-            sim.advance_to(case.numerics.t_end, after_step)
-        finally:
-            progress.close()     # the bar ends before any message below
-    except SimulationUnstable as err:
-        print(f"error: unstable: {err}", file=sys.stderr)
-        status, code = f"unstable: {err}", EXIT_UNSTABLE
-    except KeyboardInterrupt:
-        print("interrupted: results so far are kept", file=sys.stderr)
-        status, code = "interrupted", EXIT_INTERRUPTED
+        status, code = step_to_end(sim, after_step)
     finally:
+        progress.close()     # the bar ends before any message below
+    stats = sim.stats()
+    if recorder is not None:
+        stats["frames"] = recorder.frame_count
+        stats["frame_backend"] = recorder.backend_name
+    if checkpointer is not None:
+        stats["checkpoints"] = checkpointer.count
+        stats["checkpoint_time_s"] = checkpointer.seconds
+    try:
         writer(sim, "probe")
-        stats = sim.stats()
-        if recorder is not None:
-            stats["frames"] = recorder.frame_count
-            stats["frame_backend"] = recorder.backend_name
-        if checkpointer is not None:
-            stats["checkpoints"] = checkpointer.count
-            stats["checkpoint_time_s"] = checkpointer.seconds
         writer.close(status, stats)
+    except OutputFailed as err:
+        code = report_output_failure(err)
+    if code == EXIT_OUTPUT_FAILED:
+        return code
     if checkpointer is not None and checkpointer.count and code:
         print(f"  continue from the checkpoint at t = {checkpointer.last_t:.4g} s with: "
               f"python -m taichi_slosh resume {out}", file=sys.stderr)
@@ -279,6 +312,23 @@ def resume_main(argv) -> int:
     except (CaseError, FileNotFoundError, OSError, KeyError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    try:   # the folder's lock: no other run may write it meanwhile
+        lock = claim_output(args.dir, case, overwrite=True)
+    except OutputRefused as err:
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        with StopSignals() as signals:
+            return _resume(args, cp, case, signals)
+    except RunStopped as stop:   # during set-up
+        print(f"interrupted by {stop} during set-up; the results are as the checkpoint left them", file=sys.stderr)
+        return exit_code_for(stop.signum)
+    finally:
+        lock.release()
+
+
+def _resume(args, cp, case, signals) -> int:
+    from .checkpoint import Checkpointer
     from .output.results import ResultsWriter, open_results, truncated_copy
     from .simulation import Simulation
     results = os.path.join(args.dir, "results.h5")
@@ -296,15 +346,47 @@ def resume_main(argv) -> int:
         series = {name: (f["probes"][name]["t"][()], f["probes"][name]["value"][()]) for name in cp.probe_counts}
     sim.restore(cp.numbers, cp.arrays, series)
     _describe(sim, say)
-    writer = ResultsWriter(results, sim, append=True)
+    try:
+        writer = ResultsWriter(results, sim, append=True)
+    except OutputFailed as err:
+        return report_output_failure(err)
     sim.listeners.append(writer)
+    signals.deferred = True
     paraview_path = os.path.join(args.dir, PARAVIEW_FILE)
     if cp.run.get("paraview") and os.path.isfile(paraview_path):
         from .output.paraview import ParaviewWriter
         sim.listeners.append(ParaviewWriter(paraview_path, sim, keep=cp.snapshot_count))
     checkpointer = Checkpointer(args.dir, cp.run["checkpoint_interval"], cp.run, writer,
                                 next_checkpoint=cp.next_checkpoint)
-    return _run(sim, args.dir, writer, checkpointer, None, args.quiet)
+    return _run(sim, args.dir, writer, checkpointer, None, args.quiet, signals)
+
+
+def step_to_end(sim, after_step) -> tuple[str, int]:
+    """Advance to t_end; return the results' status and the exit code. An unexpected error
+    still leaves the file closed with its status, then propagates."""
+    try:
+        sim.advance_to(sim.case.numerics.t_end, after_step)
+    except OutputFailed as err:
+        return "output failed", report_output_failure(err)
+    except KeyboardInterrupt as stop:   # RunStopped from StopSignals, or a plain Ctrl-C
+        name = str(stop) or "SIGINT"
+        print(f"interrupted by {name}: results so far are kept", file=sys.stderr)
+        return "interrupted", exit_code_for(getattr(stop, "signum", 2))
+    except Exception as err:
+        from .simulation import SimulationUnstable
+        if isinstance(err, SimulationUnstable):
+            print(f"error: unstable: {err}", file=sys.stderr)
+            return f"unstable: {err}", EXIT_UNSTABLE
+        for listener in sim.listeners:
+            if hasattr(listener, "close"):
+                listener.close(f"crashed: {type(err).__name__}: {err}")
+        raise
+    return "finished", 0
+
+
+def report_output_failure(err) -> int:
+    print(f"error: {err}", file=sys.stderr)
+    return EXIT_OUTPUT_FAILED
 
 
 def summary(sim, stats, out) -> str:

@@ -129,7 +129,8 @@ def run_point(case_arg: str, options: list[str], out_dir: str, threads: int | No
     env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
     if threads:
         env["TI_CPU_MAX_NUM_THREADS"] = str(threads)  # points side by side share the cores
-    command = [sys.executable, "-m", "taichi_slosh", case_arg, "--out", out_dir, *options]
+    # a point runs only when it is not done: what its folder holds is a killed or older run
+    command = [sys.executable, "-m", "taichi_slosh", case_arg, "--out", out_dir, "--overwrite", *options]
     started = time.perf_counter()
     with open(os.path.join(out_dir, "run.log"), "w") as log:
         code = subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=env)

@@ -14,11 +14,20 @@ dataset exists from the start and only grows, and each write is flushed. Read it
 `open_results(path)` (h5py.File(path, "r", swmr=True)); a reader that keeps the file open
 calls `dataset.refresh()` to see new samples. A plain h5py.File(path, "r") only opens a
 run that has closed it (finished, stopped or unstable), not a running or killed one.
+
+A killed run leaves everything up to its last flush.
+HDF5 records the file's new end before its data lands, so a write that runs out of space
+leaves a file that no longer opens ("truncated file"). The writer therefore reserves the
+disk space of each write (posix_fallocate) before making it; when the reservation fails
+(disk full, a file-size limit) it marks the status and closes the file within the headroom
+already reserved, and raises OutputFailed: the file keeps everything up to its last flush.
 """
 from __future__ import annotations
 
 import dataclasses
+import errno
 import json
+import os
 import warnings
 
 import h5py
@@ -27,6 +36,7 @@ import numpy as np
 from .. import __version__
 from ..probe_kinds import KINDS
 from ..settings import Case, case_from_dict, motion_from_record
+from .safety import OutputFailed
 
 
 def case_to_json(case: Case) -> str:
@@ -86,6 +96,39 @@ def _grow(group, name, tail=(), dtype="f8", data=None):
     return ds
 
 
+HEADROOM_BYTES = 256 << 10             # reserved beyond each write: metadata, chunks, the close
+BYTES_PER_SNAPSHOT_PARTICLE = 6 * 8   # position (2), velocity (2), pressure, density as f8
+NO_FALLOCATE = (errno.EOPNOTSUPP, errno.EINVAL, errno.ENOSYS)
+
+
+class SpaceReserve:
+    """Disk blocks allocated ahead of HDF5's writes, so that a full disk shows up as a failed
+    reservation before a write, never as a write cut short."""
+
+    def __init__(self, path: str):
+        self.fd = os.open(path, os.O_WRONLY)
+        self.reserved = 0
+        self.supported = True
+
+    def ensure(self, size: int) -> None:
+        """Make the file's first `size` bytes allocated; raise OSError if the disk cannot."""
+        if not self.supported or size <= self.reserved:
+            return
+        try:
+            os.posix_fallocate(self.fd, 0, size)
+        except OSError as err:
+            if err.errno not in NO_FALLOCATE:
+                raise
+            self.supported = False   # this file system cannot reserve: write unprotected
+            return
+        self.reserved = size
+
+    def close(self) -> None:
+        if self.fd is not None:
+            os.close(self.fd)
+            self.fd = None
+
+
 class ResultsWriter:
     """A Simulation listener: sim.listeners.append(writer).
 
@@ -94,17 +137,30 @@ class ResultsWriter:
 
     def __init__(self, path, sim, solver_settings: dict | None = None, append: bool = False):
         self.path = path
-        if append:
-            self.file = h5py.File(path, "r+", libver="latest")
-        else:
-            self.file = h5py.File(path, "w", libver="latest")
-            self._create(sim, solver_settings)
-        f = self.file
-        f.attrs["status"] = "running"
-        self.written = {p.name: len(f["probes"][p.name]["t"]) for p in sim.case.probes}
-        self.snapshots = f["snapshots"]
-        f.swmr_mode = True          # from here on, no new objects or attributes
-        f.flush()
+        self.file = None
+        self.reserve = None
+        try:
+            if append:
+                self.file = h5py.File(path, "r+", libver="latest")
+            else:
+                self.file = h5py.File(path, "w", libver="latest")
+            self.reserve = SpaceReserve(path)
+            self._reserve(len(sim.wall_positions()[0]) * 3 * 8)
+            if not append:
+                self._create(sim, solver_settings)
+            f = self.file
+            f.attrs["status"] = "running"
+            self.written = {p.name: len(f["probes"][p.name]["t"]) for p in sim.case.probes}
+            self.snapshots = f["snapshots"]
+            f.swmr_mode = True          # from here on, no new objects or attributes
+            f.flush()
+        except (OSError, RuntimeError) as err:
+            self._fail(err)
+
+    def _reserve(self, nbytes: int) -> None:
+        """Allocate room for a write of about `nbytes` plus the headroom (which a finished
+        file keeps at its end: at most HEADROOM_BYTES and one snapshot)."""
+        self.reserve.ensure(self.file.id.get_filesize() + nbytes + HEADROOM_BYTES)
 
     def _create(self, sim, solver_settings):
         f = self.file
@@ -131,11 +187,41 @@ class ResultsWriter:
     def __call__(self, sim, event: str):
         if self.file is None:
             return
+        try:
+            self._reserve(sim.solver.fluid.n * BYTES_PER_SNAPSHOT_PARTICLE if event == "snapshot" else 0)
+        except OSError as err:
+            self._fail(err, status=f"interrupted: results could not grow ({err.strerror}) at t = {sim.t:.6g} s")
+        try:
+            self._write(sim, event)
+        except (OSError, RuntimeError) as err:   # h5py raises RuntimeError for a failed flush
+            self._fail(err)
+
+    def _fail(self, err: Exception, status: str | None = None):
+        """Stop writing: record `status` if given (it fits in the reserved headroom), close the
+        file (which may fail too after a write cut short) and raise OutputFailed."""
+        if self.file is not None:
+            try:
+                self.file.close()
+            except Exception:
+                pass
+            self.file = None
+            if status is not None:   # SWMR writes no attributes: reopen for the status
+                try:
+                    with h5py.File(self.path, "r+", libver="latest", locking=False) as f:
+                        f.attrs["status"] = status
+                except Exception:
+                    pass
+        if self.reserve is not None:
+            self.reserve.close()
+        reason = getattr(err, "strerror", None) or err
+        raise OutputFailed(f"writing {self.path} failed ({reason}); it keeps what its last flush wrote")
+
+    def _write(self, sim, event: str):
         if event == "probe":
             for name, (t, v) in sim.series.items():
                 grp = self.file["probes"][name]
                 k = self.written[name]
-                n = len(t)
+                n = min(len(t), len(v))   # a stop between the two appends leaves t one longer
                 if n > k:
                     for key, data in (("t", t), ("value", v)):
                         grp[key].resize((n,))
@@ -157,10 +243,16 @@ class ResultsWriter:
         """Close the SWMR file, then reopen it to record the status (SWMR writes no attributes)."""
         if self.file is None:
             return
-        self.file.close()
+        try:
+            self.file.close()
+        except (OSError, RuntimeError) as err:
+            self.file = None
+            self._fail(err)
         self.file = None
+        self.reserve.close()
         # a live reader (SWMR) holds a lock that a plain reopen waits on; the attributes are
         # a small write readers do not depend on, so go past the lock then
+        error = None
         for locking in (None, False):
             try:
                 with h5py.File(self.path, "r+", libver="latest", locking=locking) as f:
