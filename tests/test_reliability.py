@@ -177,7 +177,7 @@ def test_a_stop_signal_flushes_the_results(tmp_path, signals, code, capsys):
         assert f.attrs["status"] == "interrupted"
         t = f["probes/gauge/t"][:]
         assert len(t) == len(f["probes/gauge/value"]) >= 2 and np.all(np.diff(t) > 0)
-        assert len(f["snapshots"]) >= 1 and "stats" in f.attrs
+        assert len(f["snapshots/t"]) >= 1 and "stats" in f.attrs
     assert not (out / ".lock").exists()
 
 
@@ -209,12 +209,13 @@ def test_running_out_of_space_mid_run_keeps_a_readable_file(tmp_path):
     _, err = proc.communicate(timeout=300)
     assert proc.returncode == 4, err
     assert "File too large" in err and "Traceback" not in err and err.strip().count("\n") == 0
-    with h5py.File(out / "results.h5", "r") as f:
+    from taichi_slosh.output.results import open_results, read_snapshots
+    with open_results(out / "results.h5") as f:
         assert f.attrs["status"].startswith("interrupted: results could not grow")
-        snaps = f["snapshots"]
+        snaps = read_snapshots(f)
         assert 5 <= len(snaps) < 200
-        for name in snaps:
-            assert np.all(np.isfinite(snaps[name]["density"][:]))
+        for snap in snaps:
+            assert np.all(np.isfinite(snap["density"]))
 
 
 # --------------------------------------------------------------------------- soak
