@@ -15,8 +15,7 @@ import sys
 
 import numpy as np
 
-from .output.safety import (OutputFailed, OutputRefused, RunStopped, StopSignals, claim_output, exit_code_for,
-                            writer_of)
+from .output.safety import OutputFailed, OutputRefused, RunStopped, StopSignals, claim_output, exit_code_for
 from .settings import PRESETS, CaseError, apply_overrides, parse_value, validate
 
 EXIT_BAD_INPUT, EXIT_UNSTABLE, EXIT_OUTPUT_FAILED, EXIT_INTERRUPTED = 2, 3, 4, 130
@@ -140,11 +139,7 @@ def plot_main(argv) -> int:
     if not os.path.isfile(path):
         print(f"error: plot: no results file at {path}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    writer = writer_of(os.path.dirname(path) or ".")
-    if writer is not None:   # HDF5 locks the file while it is written: it would not open
-        print(f"error: plot: {path} is being written by a running case (pid {writer}); plot it when that run ends",
-              file=sys.stderr)
-        return EXIT_BAD_INPUT
+    # a running case's file opens too (SWMR): the figures show what it has written so far
     from .output.figures import plot_results
     for f in plot_results(path, os.path.dirname(path) or ".", times=args.times):
         print(f)

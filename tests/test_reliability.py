@@ -227,11 +227,3 @@ def test_the_soak_measure_reports_a_short_run(tmp_path):
     assert s.status == "finished" and s.reached == pytest.approx(0.05) and s.steps > 10
     assert s.particles_lost == 0 and abs(s.volume_drift) < 1e-3 and s.consistency["particles"] > 0
     assert s.particle_pressure[1] > 500    # Pa, about rho g h at the bottom of the 0.1 m fill
-
-
-def test_plot_refuses_a_folder_a_run_is_writing(tmp_path, capsys):
-    (tmp_path / "results.h5").write_bytes(b"")
-    (tmp_path / ".lock").write_text(f"{os.getpid()} -\n")    # this process stands for the writer
-    assert main(["plot", str(tmp_path)]) == 2
-    err = capsys.readouterr().err
-    assert f"pid {os.getpid()}" in err and err.count("\n") == 1
