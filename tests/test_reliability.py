@@ -208,7 +208,8 @@ def test_running_out_of_space_mid_run_keeps_a_readable_file(tmp_path):
                      preexec_fn=_file_size_limit(1_000_000))
     _, err = proc.communicate(timeout=300)
     assert proc.returncode == 4, err
-    assert "File too large" in err and "Traceback" not in err and err.strip().count("\n") == 0
+    ours = [line for line in err.splitlines() if not line.startswith(("[W ", "[Taichi]"))]   # not Taichi's log
+    assert "File too large" in err and "Traceback" not in err and len(ours) == 1, err
     from taichi_slosh.output.results import open_results, read_snapshots
     with open_results(out / "results.h5") as f:
         assert f.attrs["status"].startswith("interrupted: results could not grow")
