@@ -79,7 +79,7 @@ def test_existing_results_are_refused_overwrite_replaces_them_bit_for_bit(tmp_pa
     first = datasets(os.path.join(out, "results.h5"))
     assert main([case, "--out", out, "--quiet"]) == 2
     err = capsys.readouterr().err
-    assert "--overwrite" in err and "--out" in err and err.count("\n") == 1
+    assert "--overwrite" in err and "resume" in err and "--out" in err and err.count("\n") == 1
     assert main([case, "--out", out, "--quiet", "--overwrite"]) == 0
     again = datasets(os.path.join(out, "results.h5"))
     # determinism: the same case twice gives the same bits on the CPU

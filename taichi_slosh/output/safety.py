@@ -175,7 +175,8 @@ def claim_output(folder: str, case: Case, overwrite: bool = False) -> OutputLock
         if os.path.exists(results):
             if not overwrite:
                 raise OutputRefused(f"--out {folder}: already holds results ({RESULTS_NAME}); pass --overwrite "
-                                    f"to replace them, or choose another --out")
+                                    f"to replace them, run `python -m taichi_slosh resume {folder}` to continue "
+                                    f"them (a run with --checkpoint-interval), or choose another --out")
             _check_not_open_elsewhere(results)
         _check_space(folder, case)
     except BaseException:
