@@ -18,7 +18,7 @@ import numpy as np
 from .output.safety import OutputFailed, OutputRefused, RunStopped, StopSignals, claim_output, exit_code_for
 from .settings import PRESETS, CaseError, apply_overrides, parse_value, validate
 
-EXIT_BAD_INPUT, EXIT_UNSTABLE, EXIT_OUTPUT_FAILED, EXIT_INTERRUPTED = 2, 3, 4, 130
+EXIT_BAD_INPUT, EXIT_UNSTABLE, EXIT_OUTPUT_FAILED = 2, 3, 4   # interrupted: 128 + the signal (exit_code_for)
 
 
 def _positive_float(name):
@@ -288,7 +288,7 @@ def resume_main(argv) -> int:
     p.add_argument("--t-end", type=_positive_float("--t-end"), help="a new end time, s (default: the run's own)")
     p.add_argument("--quiet", action="store_true", help="no progress bar or lines")
     args = p.parse_args(argv)
-    from .checkpoint import Checkpointer, motion_file_digests, read_checkpoint
+    from .checkpoint import motion_file_digests, read_checkpoint
     from .output.results import case_from_json
     try:
         cp = read_checkpoint(args.dir)

@@ -1,7 +1,5 @@
 """Live reading, checkpoints and resume: a run read while it writes, killed after a
 checkpoint and resumed, gives the probe histories of one uninterrupted run bit for bit."""
-import os
-import shutil
 import signal
 import subprocess
 import sys

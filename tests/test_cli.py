@@ -1,5 +1,4 @@
 """The command line: files written, bad input rejected before compilation, unstable runs."""
-import os
 import subprocess
 import sys
 

@@ -1,5 +1,4 @@
 """Pair terms and corrections against hand-computed values (VALIDATION.md 5)."""
-import math
 
 import numpy as np
 import pytest
