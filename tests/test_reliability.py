@@ -182,6 +182,7 @@ def test_a_stop_signal_flushes_the_results(tmp_path, signals, code, capsys):
 
 
 def test_sighup_is_noted_while_stepping_and_stops_between_steps():
+    before = signal.signal(signal.SIGHUP, signal.SIG_DFL)   # as in a terminal, also under nohup
     with safety.StopSignals() as stop:
         stop.deferred = True
         os.kill(os.getpid(), signal.SIGHUP)
@@ -190,6 +191,10 @@ def test_sighup_is_noted_while_stepping_and_stops_between_steps():
             stop.check()
     assert e.value.signum == signal.SIGHUP and safety.exit_code_for(e.value.signum) == 129
     assert signal.getsignal(signal.SIGHUP) is signal.SIG_DFL   # the handlers are put back
+    signal.signal(signal.SIGHUP, signal.SIG_IGN)
+    with safety.StopSignals():   # a signal ignored on purpose (nohup) stays ignored
+        assert signal.getsignal(signal.SIGHUP) is signal.SIG_IGN
+    signal.signal(signal.SIGHUP, before)
 
 
 # --------------------------------------------------------------------------- disk full

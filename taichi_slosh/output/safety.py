@@ -213,6 +213,8 @@ class StopSignals:
 
     def __enter__(self):
         for s in STOP_SIGNALS:
+            if signal.getsignal(s) is signal.SIG_IGN:
+                continue   # ignored on purpose (nohup ignores SIGHUP): leave it so
             self._previous[s] = signal.signal(s, self._on_signal)
         return self
 
