@@ -225,10 +225,14 @@ class Case:
     features: Features = field(default_factory=Features)
 
     @property
+    def fluid_area(self) -> float:
+        """m^2 of liquid in the still fill (the blocks' sum)."""
+        return sum(b.height * (block_x_max(b, self.tank) - b.x_min) for b in self.fluid_blocks)
+
+    @property
     def still_level(self) -> float:
         """Mean fluid depth: the level the wave gauges measure from."""
-        area = sum(b.height * (block_x_max(b, self.tank) - b.x_min) for b in self.fluid_blocks)
-        return area / self.tank.length
+        return self.fluid_area / self.tank.length
 
 
 def block_x_max(block: FluidBlock, tank: Tank) -> float:
@@ -590,7 +594,7 @@ def _validate_harmonic(h: Harmonic, where: str, key: str, L: float) -> None:
 
 def estimate_particles(case: Case) -> int:
     dx = case.numerics.dx
-    fluid = sum(b.height * (block_x_max(b, case.tank) - b.x_min) for b in case.fluid_blocks) / dx**2
+    fluid = case.fluid_area / dx**2
     rows = wall_rows(case.numerics.h_factor)
     perimeter = 2 * (case.tank.length + case.tank.height) + sum(2 * b.height for b in case.baffles)
     return int(fluid + 2 * perimeter / dx * rows)

@@ -75,8 +75,7 @@ class Simulation:
     def _advance(self, dt: float, shepard: bool) -> None:
         from .solver.frame import frame_at
         from .solver.status import StepStatus
-        vector = self.solver.advance(dt, *frame_at(self.case, self.t), int(shepard))
-        self._status_vector = [float(vector[k]) for k in range(len(vector))]
+        self._status_vector = self.solver.advance(dt, *frame_at(self.case, self.t), int(shepard))
         self.status = StepStatus.from_vector(self._status_vector)
         self._check()
         self.dt = self._next_dt()

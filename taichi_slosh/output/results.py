@@ -36,7 +36,7 @@ import numpy as np
 from .. import __version__
 from ..probe_kinds import KINDS
 from ..settings import Case, case_from_dict, motion_from_record
-from .safety import OutputFailed
+from .safety import BYTES_PER_SNAPSHOT_PARTICLE, OutputFailed
 
 
 def case_to_json(case: Case) -> str:
@@ -97,7 +97,6 @@ def _grow(group, name, tail=(), dtype="f8", data=None):
 
 
 HEADROOM_BYTES = 256 << 10             # reserved beyond each write: metadata, chunks, the close
-BYTES_PER_SNAPSHOT_PARTICLE = 6 * 8   # position (2), velocity (2), pressure, density as f8
 NO_FALLOCATE = (errno.EOPNOTSUPP, errno.EINVAL, errno.ENOSYS)
 
 
@@ -205,11 +204,10 @@ class ResultsWriter:
             except Exception:
                 pass
             self.file = None
-            if status is not None:   # SWMR writes no attributes: reopen for the status
+            if status is not None:
                 try:
-                    with h5py.File(self.path, "r+", libver="latest", locking=False) as f:
-                        f.attrs["status"] = status
-                except Exception:
+                    _record_attributes(self.path, {"status": status})
+                except Exception:   # a file cut short may not reopen at all
                     pass
         if self.reserve is not None:
             self.reserve.close()
@@ -250,19 +248,25 @@ class ResultsWriter:
             self._fail(err)
         self.file = None
         self.reserve.close()
-        # a live reader (SWMR) holds a lock that a plain reopen waits on; the attributes are
-        # a small write readers do not depend on, so go past the lock then
-        error = None
-        for locking in (None, False):
-            try:
-                with h5py.File(self.path, "r+", libver="latest", locking=locking) as f:
-                    f.attrs["status"] = status
-                    if stats is not None:
-                        f.attrs["stats"] = json.dumps(stats, default=float)
-                return
-            except OSError as err:
-                error = err
-        warnings.warn(f"{self.path}: could not record the status {status!r} ({error})")
+        attrs = {"status": status} if stats is None else {"status": status, "stats": json.dumps(stats, default=float)}
+        error = _record_attributes(self.path, attrs)
+        if error is not None:
+            warnings.warn(f"{self.path}: could not record the status {status!r} ({error})")
+
+
+def _record_attributes(path, attrs: dict):
+    """Write root attributes into a closed results file (SWMR writes none while open); the
+    OSError if it cannot. A live reader (SWMR) holds a lock that a plain reopen waits on; the
+    attributes are a small write readers do not depend on, so go past the lock then."""
+    error = None
+    for locking in (None, False):
+        try:
+            with h5py.File(path, "r+", libver="latest", locking=locking) as f:
+                f.attrs.update(attrs)
+            return None
+        except OSError as err:
+            error = err
+    return error
 
 
 def truncated_copy(src, dst, probe_counts: dict, snapshot_count: int) -> None:

@@ -103,11 +103,6 @@ def _lock_owner(path: str) -> Optional[int]:
     return pid
 
 
-def writer_of(folder: str) -> Optional[int]:
-    """The pid of the run writing `folder`, or None."""
-    return _lock_owner(os.path.join(folder, LOCK_NAME))
-
-
 def _remove(path: str) -> None:
     try:
         os.remove(path)
@@ -117,9 +112,8 @@ def _remove(path: str) -> None:
 
 def estimated_results_bytes(case: Case) -> float:
     """About how large results.h5 grows: snapshots of every fluid particle plus the probes."""
-    from ..settings import block_x_max
     n = case.numerics
-    fluid = sum(b.height * (block_x_max(b, case.tank) - b.x_min) for b in case.fluid_blocks) / n.dx**2
+    fluid = case.fluid_area / n.dx**2
     snapshots = n.t_end / n.snapshot_interval + 1 if n.snapshot_interval > 0 else 0
     samples = n.t_end / n.probe_interval + 1
     size = snapshots * fluid * BYTES_PER_SNAPSHOT_PARTICLE + samples * len(case.probes) * BYTES_PER_PROBE_SAMPLE
