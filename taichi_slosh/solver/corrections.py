@@ -71,7 +71,7 @@ class GradientCorrection:
             s = GradientSums(v=fl.v[i], rho=fl.rho[i], M=ti.Matrix.zero(float, DIM, DIM),
                              G=ti.Matrix.zero(float, DIM, DIM), D=ti.Vector.zero(float, DIM),
                              support=kernel_value(0.0, self.h) * fl.mass[i] / fl.rho[i])
-            pairs.each(i, fl.x[i], self, s)
+            pairs.each_recording(i, self, s)   # the step's first pass lists the pairs
             L = ti.Matrix.identity(float, DIM)
             if ti.static(self.terms.kgc):
                 if s.M.determinant() > self.min_det:

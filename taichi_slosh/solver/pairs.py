@@ -11,18 +11,61 @@ passed to `Neighbours.each`:
 `state` is the caller's local struct (the centre's values and the sums), passed by
 reference; Taichi inlines the task, so the indirection costs nothing. x_ij = x - x_j and
 r2 = |x_ij|^2 < (2h)^2.
+
+The step's own passes over the fluid (gradients, continuity, momentum) go through
+`each_listed`: the pairs of the walk, recorded by the step's first pass (`each_recording`),
+so the later passes skip the cell lookups and the candidates outside the support (about half of
+the 5 x 5 cells around a particle). The list keeps the walk's order, so the sums are the
+walk's, bit for bit. A particle with more neighbours than the list holds walks instead.
 """
+import math
+
 import taichi as ti
 
 
 @ti.data_oriented
 class Neighbours:
-    def __init__(self, fluid, fluid_grid, walls, wall_grid, support: float):
+    def __init__(self, fluid, fluid_grid, walls, wall_grid, support: float, dx: float):
         self.fluid = fluid
         self.fluid_grid = fluid_grid
         self.walls = walls
         self.wall_grid = wall_grid
         self.support2 = support * support
+        # three times the neighbours of a regular lattice: room for compression and clumping
+        self.capacity = int(math.ceil(3.0 * math.pi * (support / dx) ** 2))
+        n = max(fluid.n, 1)
+        self.neighbour = ti.field(ti.i32, (n, self.capacity))   # fluid j, then virtual b
+        self.fluid_count = ti.field(ti.i32, n)
+        self.count = ti.field(ti.i32, n)                          # all pairs, listed or not
+
+    @ti.func
+    def each_recording(self, i, task: ti.template(), state: ti.template()):
+        """`each` for fluid particle i, listing its pairs for the step's later passes (the
+        step's first pass over the fluid, after the sort)."""
+        ti.static_assert(not task.includes_self, "the list holds no self pairs")
+        x = self.fluid.x[i]
+        count = self._walk(self.fluid_grid, self.fluid.x, i, x, task, state, False, False, True, 0)
+        self.fluid_count[i] = count
+        self.count[i] = self._walk(self.wall_grid, self.walls.x, i, x, task, state, True, True, True, count)
+
+    @ti.func
+    def each_listed(self, i, task: ti.template(), state: ti.template()):
+        """`each` for fluid particle i from the step's list (a task without the self pair)."""
+        ti.static_assert(not task.includes_self, "the list holds no self pairs")
+        x = self.fluid.x[i]
+        count = self.count[i]
+        if count <= self.capacity:
+            split = self.fluid_count[i]
+            for k in range(split):
+                j = self.neighbour[i, k]
+                x_ij = x - self.fluid.x[j]
+                task.fluid(i, j, x_ij, x_ij.norm_sqr(), state)
+            for k in range(split, count):
+                b = self.neighbour[i, k]
+                x_ib = x - self.walls.x[b]
+                task.virtual(i, b, x_ib, x_ib.norm_sqr(), state)
+        else:
+            self.each(i, x, task, state)
 
     @ti.func
     def each(self, i, x, task: ti.template(), state: ti.template()):
@@ -33,16 +76,18 @@ class Neighbours:
 
     @ti.func
     def each_fluid(self, i, x, task: ti.template(), state: ti.template()):
-        self._walk(self.fluid_grid, self.fluid.x, i, x, task, state, False, False)
+        self._walk(self.fluid_grid, self.fluid.x, i, x, task, state, False, False, False, 0)
 
     @ti.func
     def each_virtual(self, i, x, task: ti.template(), state: ti.template(), facing: ti.template()):
         """facing=False visits every virtual particle in range (a wall's own interpolation)."""
-        self._walk(self.wall_grid, self.walls.x, i, x, task, state, True, facing)
+        self._walk(self.wall_grid, self.walls.x, i, x, task, state, True, facing, False, 0)
 
     @ti.func
     def _walk(self, grid: ti.template(), points: ti.template(), i, x, task: ti.template(),
-              state: ti.template(), virtual: ti.template(), facing: ti.template()):
+              state: ti.template(), virtual: ti.template(), facing: ti.template(), record: ti.template(), listed):
+        """Returns `listed` plus the pairs visited; `record` (fluid particle i's walk in the
+        step) also lists them from slot `listed` on."""
         cell = grid.cell_coords(x)
         for column in range(grid.columns):
             begin, end = grid.column_range(cell, column)
@@ -51,10 +96,16 @@ class Neighbours:
                 r2 = x_ij.norm_sqr()
                 # r = 0 only for the particle itself: kernel sums take it, gradients cannot
                 if ti.static(-1.0 if task.includes_self else 0.0) < r2 < self.support2:
-                    if ti.static(not virtual):
-                        task.fluid(i, j, x_ij, r2, state)
-                    elif ti.static(facing):
-                        if self.walls.faces(j, x):
+                    visible = True
+                    if ti.static(virtual and facing):
+                        visible = self.walls.faces(j, x)
+                    if visible:
+                        if ti.static(not virtual):
+                            task.fluid(i, j, x_ij, r2, state)
+                        else:
                             task.virtual(i, j, x_ij, r2, state)
-                    else:
-                        task.virtual(i, j, x_ij, r2, state)
+                        if ti.static(record):
+                            if listed < self.capacity:
+                                self.neighbour[i, listed] = j
+                        listed += 1
+        return listed

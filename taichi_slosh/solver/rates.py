@@ -58,7 +58,8 @@ class Rates:
 
     # ---------------------------------------------------------------- Eq. (5)
     @ti.func
-    def density_rate(self, pairs: ti.template(), frame):
+    def density_rate(self, pairs: ti.template(), frame, first: ti.template()):
+        """`first`: the step's first pass over the fluid (no gradient pass), which lists the pairs."""
         fl = self.fluid_set
         for i in range(fl.n):
             x_i = fl.x[i]
@@ -72,7 +73,10 @@ class Rates:
                 s.grad_rho = fl.grad_rho[i]
             elif ti.static(self.terms.density_diffusion and self.terms.rotation):
                 s.gravity = self.body_force(x_i, ti.Vector.zero(float, DIM), frame)
-            pairs.each(i, x_i, self.continuity, s)
+            if ti.static(first):
+                pairs.each_recording(i, self.continuity, s)
+            else:
+                pairs.each_listed(i, self.continuity, s)
             fl.drho[i] = s.drho
 
     # ---------------------------------------------------------------- Eq. (6), (24)
@@ -88,7 +92,7 @@ class Rates:
                 s.R = fl.R[i]
             if ti.static(self.terms.reconstructed_jump):
                 s.G = fl.grad_v[i]
-            pairs.each(i, x_i, self.momentum, s)
+            pairs.each_listed(i, self.momentum, s)
             fl.acc[i] = s.acc + self.body_force(x_i, v_i, frame)
 
     @ti.func
