@@ -64,34 +64,37 @@ class GradientCorrection:
         return L
 
     @ti.func
-    def prepare(self, pairs: ti.template()):
+    def begin(self, i):
+        """The sums of fluid particle i before its walk."""
         fl = self.fluid_set
-        self.status[status.KGC_FALLBACKS] = 0.0
-        for i in range(fl.n):
-            s = GradientSums(v=fl.v[i], rho=fl.rho[i], M=ti.Matrix.zero(float, DIM, DIM),
-                             G=ti.Matrix.zero(float, DIM, DIM), D=ti.Vector.zero(float, DIM),
-                             support=kernel_value(0.0, self.h) * fl.mass[i] / fl.rho[i])
-            pairs.each_recording(i, self, s)   # the step's first pass lists the pairs
-            L = ti.Matrix.identity(float, DIM)
-            if ti.static(self.terms.kgc):
-                if s.M.determinant() > self.min_det:
-                    L = s.M.inverse()
-                else:
-                    ti.atomic_add(self.status[status.KGC_FALLBACKS], 1.0)
-            elif ti.static(self.terms.correction_matrix):
-                L = self.blended_inverse(s.M)
-            if ti.static(self.terms.correction_matrix):
-                fl.L[i] = L
-                fl.support_sum[i] = s.support
-            if ti.static(self.terms.density_gradient):
-                fl.grad_rho[i] = L @ s.D
-            if ti.static(self.terms.reconstructed_jump):
-                fl.grad_v[i] = s.G @ L.transpose()
-            if ti.static(self.terms.turbulence):
-                S = physics.strain_rate(s.G @ L.transpose())
-                nu_t = physics.eddy_viscosity(S, self.smagorinsky, self.h)
-                fl.nu_t[i] = nu_t
-                fl.R[i] = physics.reynolds_stress(S, nu_t, self.isotropic_coefficient, self.h)
+        return GradientSums(v=fl.v[i], rho=fl.rho[i], M=ti.Matrix.zero(float, DIM, DIM),
+                            G=ti.Matrix.zero(float, DIM, DIM), D=ti.Vector.zero(float, DIM),
+                            support=kernel_value(0.0, self.h) * fl.mass[i] / fl.rho[i])
+
+    @ti.func
+    def finish(self, i, s: ti.template()):
+        """L_i, grad rho, grad v and the Reynolds stress from the walked sums."""
+        fl = self.fluid_set
+        L = ti.Matrix.identity(float, DIM)
+        if ti.static(self.terms.kgc):
+            if s.M.determinant() > self.min_det:
+                L = s.M.inverse()
+            else:
+                ti.atomic_add(self.status[status.KGC_FALLBACKS], 1.0)
+        elif ti.static(self.terms.correction_matrix):
+            L = self.blended_inverse(s.M)
+        if ti.static(self.terms.correction_matrix):
+            fl.L[i] = L
+            fl.support_sum[i] = s.support
+        if ti.static(self.terms.density_gradient):
+            fl.grad_rho[i] = L @ s.D
+        if ti.static(self.terms.reconstructed_jump):
+            fl.grad_v[i] = s.G @ L.transpose()
+        if ti.static(self.terms.turbulence):
+            S = physics.strain_rate(s.G @ L.transpose())
+            nu_t = physics.eddy_viscosity(S, self.smagorinsky, self.h)
+            fl.nu_t[i] = nu_t
+            fl.R[i] = physics.reynolds_stress(S, nu_t, self.isotropic_coefficient, self.h)
 
     @ti.func
     def full(self, i):

@@ -87,6 +87,7 @@ class FluidParticles:
 
     def __init__(self, position, mass, density, terms: TermSet):
         n = len(position)
+        self.terms = terms
         self.n = n
         self.x = ti.Vector.field(DIM, float, n)
         self.v = ti.Vector.field(DIM, float, n)
@@ -107,6 +108,7 @@ class FluidParticles:
             self.support_sum = ti.field(float, n)   # sum_j V_j W_ij, fluid and walls: 1 inside
         if terms.density_gradient:
             self.grad_rho = ti.Vector.field(DIM, float, n)
+            self.grad_rho_previous = ti.Vector.field(DIM, float, n)   # the last step's, in this step's order
         if terms.reconstructed_jump:
             self.grad_v = ti.Matrix.field(DIM, DIM, float, n)
         if terms.turbulence:
@@ -131,6 +133,8 @@ class FluidParticles:
             self.rho_s[k] = self.rho[i]
             self.mass_s[k] = self.mass[i]
             self.pid_s[k] = self.pid[i]
+            if ti.static(self.terms.density_gradient):
+                self.grad_rho_previous[k] = self.grad_rho[i]
         for k in range(self.n):
             self.x[k] = self.x_s[k]
             self.v[k] = self.v_s[k]

@@ -7,7 +7,8 @@ from .frame import rotating_frame_acceleration
 from .kernel import DIM, kernel_gradient
 
 ContinuityState = ti.types.struct(
-    v=ti.types.vector(DIM, float), rho=float, L=ti.types.matrix(DIM, DIM, float),
+    v=ti.types.vector(DIM, float), rho=float,
+    C=ti.types.matrix(DIM, DIM, float),     # sum m_j v_ij (x) grad W: the KGC rate is L_i : C
     gravity=ti.types.vector(DIM, float),    # for the hydrostatic form of the diffusion
     grad_rho=ti.types.vector(DIM, float),   # for its renormalised form
     drho=float)
@@ -58,26 +59,35 @@ class Rates:
 
     # ---------------------------------------------------------------- Eq. (5)
     @ti.func
-    def density_rate(self, pairs: ti.template(), frame, first: ti.template()):
-        """`first`: the step's first pass over the fluid (no gradient pass), which lists the pairs."""
+    def continuity_begin(self, i, frame):
         fl = self.fluid_set
-        for i in range(fl.n):
-            x_i = fl.x[i]
-            # the reverse KGC corrects the momentum only: an uncorrected continuity is the rate of
-            # sum_j m_j W_ij, which keeps the volumes tied to the spacing (with L_j: -77 mm drift
-            # of the centre of mass over 10 s of surge_t13 at dx = 0.04, against +7 mm)
-            L = self.corrections.bulk(i)
-            s = ContinuityState(v=fl.v[i], rho=fl.rho[i], L=L, gravity=frame.gravity,
-                                grad_rho=ti.Vector.zero(float, DIM), drho=0.0)
-            if ti.static(self.terms.density_gradient):
-                s.grad_rho = fl.grad_rho[i]
-            elif ti.static(self.terms.density_diffusion and self.terms.rotation):
-                s.gravity = self.body_force(x_i, ti.Vector.zero(float, DIM), frame)
-            if ti.static(first):
-                pairs.each_recording(i, self.continuity, s)
-            else:
-                pairs.each_listed(i, self.continuity, s)
-            fl.drho[i] = s.drho
+        s = ContinuityState(v=fl.v[i], rho=fl.rho[i], C=ti.Matrix.zero(float, DIM, DIM), gravity=frame.gravity,
+                            grad_rho=ti.Vector.zero(float, DIM), drho=0.0)
+        if ti.static(self.terms.density_gradient):
+            s.grad_rho = fl.grad_rho_previous[i]
+        elif ti.static(self.terms.density_diffusion and self.terms.rotation):
+            s.gravity = self.body_force(fl.x[i], ti.Vector.zero(float, DIM), frame)
+        return s
+
+    @ti.func
+    def continuity_finish(self, i, s: ti.template()):
+        """drho_i; with the paper's KGC, L_i (known only once this walk is done) applied to
+        the summed rate. The reverse KGC corrects the momentum only: an uncorrected
+        continuity is the rate of sum_j m_j W_ij, which keeps the volumes tied to the spacing
+        (with L_j: -77 mm drift of the centre of mass over 10 s of surge_t13 at dx = 0.04,
+        against +7 mm)."""
+        drho = s.drho
+        if ti.static(self.terms.kgc):
+            drho += (self.corrections.bulk(i) * s.C).sum()
+        self.fluid_set.drho[i] = drho
+
+    @ti.func
+    def density_rate(self, pairs: ti.template(), frame):
+        """Eq. (5) as the step's first pass over the fluid (a case without the gradient pass)."""
+        for i in range(self.fluid_set.n):
+            s = self.continuity_begin(i, frame)
+            pairs.each_recording(i, self.continuity, s)
+            self.continuity_finish(i, s)
 
     # ---------------------------------------------------------------- Eq. (6), (24)
     @ti.func
@@ -94,6 +104,13 @@ class Rates:
                 s.G = fl.grad_v[i]
             pairs.each_listed(i, self.momentum, s)
             fl.acc[i] = s.acc + self.body_force(x_i, v_i, frame)
+
+    @ti.func
+    def add_continuity(self, s: ti.template(), m_j, v_ij, grad_w):
+        if ti.static(self.terms.kgc):
+            s.C += m_j * v_ij.outer_product(grad_w)
+        else:
+            s.drho += physics.continuity_rate(m_j, v_ij, grad_w)
 
     @ti.func
     def pair_acceleration(self, s: ti.template(), x_ij, r2, v_j, jump, rho_j, p_j, m_j, R_j, L_j):
@@ -134,11 +151,11 @@ class _Continuity(_RateTask):
         rt, fl = self.rates, self.rates.fluid_set
         grad_w = kernel_gradient(x_ij, ti.sqrt(r2), rt.h)
         m_j, rho_j = fl.mass[j], fl.rho[j]
-        s.drho += physics.continuity_rate(m_j, s.v - fl.v[j], s.L @ grad_w)
+        rt.add_continuity(s, m_j, s.v - fl.v[j], grad_w)
         if ti.static(rt.terms.density_diffusion):
             jump = 0.0   # rho_j - rho_i of the smooth field, taken out of the diffusion
             if ti.static(rt.terms.density_gradient):
-                jump = -0.5 * (s.grad_rho + fl.grad_rho[j]).dot(x_ij)
+                jump = -0.5 * (s.grad_rho + fl.grad_rho_previous[j]).dot(x_ij)
             else:
                 jump = rt.rho0 * s.gravity.dot(-x_ij) / rt.c2
             s.drho += physics.density_diffusion(rt.delta, rt.h, rt.c, m_j / rho_j, s.rho, rho_j, jump, x_ij, r2,
@@ -151,7 +168,7 @@ class _Continuity(_RateTask):
         v_b = w.v[b]
         if ti.static(rt.terms.continuity_walls_at_rest):
             v_b = ti.Vector.zero(float, DIM)   # the wall's own velocity in the tank frame
-        s.drho += physics.continuity_rate(w.mass[b], s.v - v_b, s.L @ grad_w)
+        rt.add_continuity(s, w.mass[b], s.v - v_b, grad_w)
 
 
 @ti.data_oriented

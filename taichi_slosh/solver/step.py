@@ -13,21 +13,43 @@ symplectically:
 Evaluating the pressure with a density that lags the positions (the usual one-evaluation
 leapfrog) is unconditionally unstable for that mode without density diffusion.
 """
+import numpy as np
 import taichi as ti
 
 from ..settings import Case
 from . import status
-from .corrections import GradientCorrection, ShepardFilter
+from .corrections import GradientCorrection, GradientSums, ShepardFilter
 from .frame import make_frame
 from .geometry import FluidLayout
 from .grid import CellGrid
 from .kernel import DIM
 from .pairs import Neighbours
-from .particles import FluidParticles, TermSet
-from .rates import Rates
+from .particles import FluidParticles, TermSet, real_array
+from .rates import ContinuityState, Rates
 from .walls import CoupledWalls, place_walls
 
 STATUS_BLOCK = 64   # particles per reduction block of the step's maxima
+
+FirstPassState = ti.types.struct(gradient=GradientSums, continuity=ContinuityState)
+
+
+@ti.data_oriented
+class _GradientsAndContinuity:
+    """The pair task of the gradient pass and the continuity together (one walk)."""
+    includes_self = False
+
+    def __init__(self, corrections, continuity):
+        self.corrections, self.continuity = corrections, continuity
+
+    @ti.func
+    def fluid(self, i, j, x_ij, r2, s: ti.template()):
+        self.corrections.fluid(i, j, x_ij, r2, s.gradient)
+        self.continuity.fluid(i, j, x_ij, r2, s.continuity)
+
+    @ti.func
+    def virtual(self, i, b, x_ib, r2, s: ti.template()):
+        self.corrections.virtual(i, b, x_ib, r2, s.gradient)
+        self.continuity.virtual(i, b, x_ib, r2, s.continuity)
 
 
 @ti.data_oriented
@@ -59,6 +81,10 @@ class Solver:
         self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.status)
         self.shepard = ShepardFilter(case, self.fluid, self.walls)
         self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, sound_speed)
+        self.first_pass = _GradientsAndContinuity(self.corrections, self.rates.continuity)
+        if self.terms.density_gradient:   # the still state's, for the first step's lagged gradient
+            g = np.array([0.0, -self.rho0 * case.fluid.gravity / c2])
+            self.fluid.grad_rho.from_numpy(real_array(np.tile(g, (self.fluid.n, 1))))
 
     @ti.kernel
     def advance(self, dt: float, gx: float, gy: float, angular_velocity: float, angular_acceleration: float,
@@ -73,8 +99,9 @@ class Solver:
         self.fluid.reorder(self.fluid_grid.order)
         self.walls.update(self.pairs, frame)
         if ti.static(self.terms.gradients):
-            self.corrections.prepare(self.pairs)
-        self.rates.density_rate(self.pairs, frame, not self.terms.gradients)
+            self._gradients_and_density_rate(frame)
+        else:
+            self.rates.density_rate(self.pairs, frame)
         for i in range(self.fluid.n):
             self.fluid.rho[i] += dt * self.fluid.drho[i]
         self.walls.update(self.pairs, frame)
@@ -85,6 +112,19 @@ class Solver:
         if ti.static(self.terms.density_correction):
             self.shepard.apply(self.pairs, shepard)
         return ti.Vector([self.status[k] for k in ti.static(range(status.SLOTS))])
+
+    @ti.func
+    def _gradients_and_density_rate(self, frame):
+        """The step's first pass over the fluid when it has the gradient pass: one walk for
+        L_i, grad rho, grad v and drho_i. The density diffusion's linear part uses the previous
+        step's grad rho (this walk is what computes the neighbours' new ones): it removes the
+        hydrostatic and linear jump, and one step's lag changes it by O(dt)."""
+        self.status[status.KGC_FALLBACKS] = 0.0
+        for i in range(self.fluid.n):
+            s = FirstPassState(gradient=self.corrections.begin(i), continuity=self.rates.continuity_begin(i, frame))
+            self.pairs.each_recording(i, self.first_pass, s)
+            self.corrections.finish(i, s.gradient)
+            self.rates.continuity_finish(i, s.continuity)
 
     @ti.func
     def flag(self, code, i):
