@@ -226,6 +226,7 @@ class Simulation:
                 raise ValueError(f"checkpoint: field {name} is {a.dtype}{list(a.shape)}, the solver's "
                                  f"{expected.dtype}{list(expected.shape)} (another case or precision?)")
             f.from_numpy(a)
+        self.solver.fluid_grid.count.fill(0)   # zero between bins (a checkpoint of an older revision kept counts)
         for k in self.STATE:
             setattr(self, k, type(getattr(self, k))(numbers[k]))
         self._status_vector = [float(v) for v in arrays["_status"]]

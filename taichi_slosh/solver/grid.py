@@ -50,29 +50,32 @@ class CellGrid:
         return begin, end
 
     @ti.func
-    def bin(self, x: ti.template(), n: ti.i32):
-        """Fill `order` so that order[slot] is the particle that goes to `slot`."""
-        for k in range(self.cells):
-            self.count[k] = 0
-        for i in range(n):
-            k = self.cell_index(self.cell_coords(x[i]))
-            self.cell_of[i] = k
-            ti.atomic_add(self.count[k], 1)
+    def count_in(self, i, x):
+        """Count particle i at x into its cell (inside the step's drift loop). `count` is
+        all zero between bins, so no loop clears it."""
+        k = self.cell_index(self.cell_coords(x))
+        self.cell_of[i] = k
+        ti.atomic_add(self.count[k], 1)
+
+    @ti.func
+    def bin_counted(self, n: ti.i32):
+        """Fill `order` (order[slot] is the particle that goes to `slot`) from the counts of
+        `count_in`, and leave `count` zero again."""
         ti.loop_config(serialize=True)
         for k in range(self.cells + 1):
             if k == 0:
                 self.start[0] = 0
             else:
                 self.start[k] = self.start[k - 1] + self.count[k - 1]
-        for k in range(self.cells):
-            self.count[k] = 0
         # serial scatter: particles keep their relative order within a cell, so runs are
-        # bit-reproducible (a parallel scatter orders them by thread timing)
+        # bit-reproducible (a parallel scatter orders them by thread timing); filling each
+        # cell from its end, in reverse, counts `count` back down to zero
         ti.loop_config(serialize=True)
-        for i in range(n):
+        for r in range(n):
+            i = n - 1 - r
             k = self.cell_of[i]
+            self.count[k] -= 1
             self.order[self.start[k] + self.count[k]] = i
-            self.count[k] += 1
 
     def bin_static(self, points: np.ndarray) -> np.ndarray:
         """Bin fixed points once (numpy); returns the order to lay them out in."""

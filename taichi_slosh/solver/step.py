@@ -95,7 +95,7 @@ class Solver:
         status vector (a second launch to read it cost 0.2 ms a step)."""
         frame = make_frame(gx, gy, angular_velocity, angular_acceleration)
         self._drift(dt)
-        self.fluid_grid.bin(self.fluid.x, self.fluid.n)
+        self.fluid_grid.bin_counted(self.fluid.n)
         self.fluid.reorder(self.fluid_grid.order)
         self.walls.update(self.pairs, frame)
         if ti.static(self.terms.gradients):
@@ -141,6 +141,7 @@ class Solver:
             old = self.fluid.x[i]
             new = old + dt * self.fluid.v[i]
             self.fluid.x[i] = new
+            self.fluid_grid.count_in(i, new)
             if not (-e <= new[0] <= L + e and -e <= new[1] <= H + e):
                 self.flag(status.LEFT_TANK, i)
             if ti.static(self.terms.baffles):
