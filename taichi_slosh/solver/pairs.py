@@ -40,13 +40,35 @@ class Neighbours:
 
     @ti.func
     def each_recording(self, i, task: ti.template(), state: ti.template()):
-        """`each` for fluid particle i, listing its pairs for the step's later passes (the
-        step's first pass over the fluid, after the sort)."""
-        ti.static_assert(not task.includes_self, "the list holds no self pairs")
+        """`each` for fluid particle i, listing its pairs first (the step's first pass over
+        the fluid, after the sort)."""
+        self.record(i)
+        self.each_listed(i, task, state)
+
+    @ti.func
+    def record(self, i):
         x = self.fluid.x[i]
-        count = self._walk(self.fluid_grid, self.fluid.x, i, x, task, state, False, False, True, 0)
+        count = self._list(self.fluid_grid, self.fluid.x, x, i, 0, False)
         self.fluid_count[i] = count
-        self.count[i] = self._walk(self.wall_grid, self.walls.x, i, x, task, state, True, True, True, count)
+        self.count[i] = self._list(self.wall_grid, self.walls.x, x, i, count, True)
+
+    @ti.func
+    def _list(self, grid: ti.template(), points: ti.template(), x, i, count, virtual: ti.template()):
+        """Branch-free: every candidate is written at the next free slot, and the count moves
+        on only for a pair (whether a candidate is in range is a coin toss, and a mispredicted
+        branch on it cost more than the distance itself). Past the capacity the writes land in
+        the last slot and only the count goes on."""
+        cell = grid.cell_coords(x)
+        for column in range(grid.columns):
+            begin, end = grid.column_range(cell, column)
+            for j in range(begin, end):
+                r2 = (x - points[j]).norm_sqr()
+                pair = ti.select(r2 < self.support2, ti.select(r2 > 0.0, 1, 0), 0)
+                if ti.static(virtual):
+                    pair = ti.select(self.walls.faces(j, x), pair, 0)
+                self.neighbour[i, ti.min(count, self.capacity - 1)] = j
+                count += pair
+        return count
 
     @ti.func
     def each_listed(self, i, task: ti.template(), state: ti.template()):
@@ -76,18 +98,16 @@ class Neighbours:
 
     @ti.func
     def each_fluid(self, i, x, task: ti.template(), state: ti.template()):
-        self._walk(self.fluid_grid, self.fluid.x, i, x, task, state, False, False, False, 0)
+        self._walk(self.fluid_grid, self.fluid.x, i, x, task, state, False, False)
 
     @ti.func
     def each_virtual(self, i, x, task: ti.template(), state: ti.template(), facing: ti.template()):
         """facing=False visits every virtual particle in range (a wall's own interpolation)."""
-        self._walk(self.wall_grid, self.walls.x, i, x, task, state, True, facing, False, 0)
+        self._walk(self.wall_grid, self.walls.x, i, x, task, state, True, facing)
 
     @ti.func
     def _walk(self, grid: ti.template(), points: ti.template(), i, x, task: ti.template(),
-              state: ti.template(), virtual: ti.template(), facing: ti.template(), record: ti.template(), listed):
-        """Returns `listed` plus the pairs visited; `record` (fluid particle i's walk in the
-        step) also lists them from slot `listed` on."""
+              state: ti.template(), virtual: ti.template(), facing: ti.template()):
         cell = grid.cell_coords(x)
         for column in range(grid.columns):
             begin, end = grid.column_range(cell, column)
@@ -96,16 +116,10 @@ class Neighbours:
                 r2 = x_ij.norm_sqr()
                 # r = 0 only for the particle itself: kernel sums take it, gradients cannot
                 if ti.static(-1.0 if task.includes_self else 0.0) < r2 < self.support2:
-                    visible = True
-                    if ti.static(virtual and facing):
-                        visible = self.walls.faces(j, x)
-                    if visible:
-                        if ti.static(not virtual):
-                            task.fluid(i, j, x_ij, r2, state)
-                        else:
+                    if ti.static(not virtual):
+                        task.fluid(i, j, x_ij, r2, state)
+                    elif ti.static(facing):
+                        if self.walls.faces(j, x):
                             task.virtual(i, j, x_ij, r2, state)
-                        if ti.static(record):
-                            if listed < self.capacity:
-                                self.neighbour[i, listed] = j
-                        listed += 1
-        return listed
+                    else:
+                        task.virtual(i, j, x_ij, r2, state)
