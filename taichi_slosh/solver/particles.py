@@ -96,7 +96,7 @@ class FluidParticles:
         self.pid = ti.field(ti.i32, n)
         self.acc = ti.Vector.field(DIM, float, n)
         self.drho = ti.field(float, n)
-        # reorder scratch (rho_s is also the Shepard pass's output)
+        # the drift's output, gathered by `reorder` (rho_s is also the Shepard pass's output)
         self.x_s = ti.Vector.field(DIM, float, n)
         self.v_s = ti.Vector.field(DIM, float, n)
         self.rho_s = ti.field(float, n)
@@ -124,20 +124,23 @@ class FluidParticles:
         return self.mass[j] / self.rho[j]
 
     @ti.func
+    def stage(self, i, x, v):
+        """Particle i's state after the drift, into the scratch that `reorder` gathers from."""
+        self.x_s[i] = x
+        self.v_s[i] = v
+        self.rho_s[i] = self.rho[i]
+        self.mass_s[i] = self.mass[i]
+        self.pid_s[i] = self.pid[i]
+
+    @ti.func
     def reorder(self, order: ti.template()):
-        """Move particle order[k] to slot k."""
+        """Move the staged particle order[k] to slot k."""
         for k in range(self.n):
             i = order[k]
-            self.x_s[k] = self.x[i]
-            self.v_s[k] = self.v[i]
-            self.rho_s[k] = self.rho[i]
-            self.mass_s[k] = self.mass[i]
-            self.pid_s[k] = self.pid[i]
+            self.x[k] = self.x_s[i]
+            self.v[k] = self.v_s[i]
+            self.rho[k] = self.rho_s[i]
+            self.mass[k] = self.mass_s[i]
+            self.pid[k] = self.pid_s[i]
             if ti.static(self.terms.density_gradient):
                 self.grad_rho_previous[k] = self.grad_rho[i]
-        for k in range(self.n):
-            self.x[k] = self.x_s[k]
-            self.v[k] = self.v_s[k]
-            self.rho[k] = self.rho_s[k]
-            self.mass[k] = self.mass_s[k]
-            self.pid[k] = self.pid_s[k]

@@ -137,10 +137,10 @@ class Solver:
         L, H = ti.static(self.tank)
         e = ti.static(0.5 * self.dx)  # the repulsive row: no fluid particle gets behind it
         for i in range(self.fluid.n):
-            self.fluid.v[i] += 0.5 * dt * self.fluid.acc[i]
+            v = self.fluid.v[i] + 0.5 * dt * self.fluid.acc[i]
             old = self.fluid.x[i]
-            new = old + dt * self.fluid.v[i]
-            self.fluid.x[i] = new
+            new = old + dt * v
+            self.fluid.stage(i, new, v)
             self.fluid_grid.count_in(i, new)
             if not (-e <= new[0] <= L + e and -e <= new[1] <= H + e):
                 self.flag(status.LEFT_TANK, i)
