@@ -85,9 +85,9 @@ class TermSet:
 class FluidParticles:
     """Moving particles, reordered by cell every step. `pid` follows each particle."""
 
-    def __init__(self, position, mass, density, terms: TermSet):
+    def __init__(self, position, mass, density, terms: TermSet, loops):
         n = len(position)
-        self.terms = terms
+        self.terms, self.loops = terms, loops
         self.n = n
         self.x = ti.Vector.field(DIM, float, n)
         self.v = ti.Vector.field(DIM, float, n)
@@ -135,6 +135,7 @@ class FluidParticles:
     @ti.func
     def reorder(self, order: ti.template()):
         """Move the staged particle order[k] to slot k."""
+        ti.loop_config(serialize=self.loops.serial_light)
         for k in range(self.n):
             i = order[k]
             self.x[k] = self.x_s[i]

@@ -23,6 +23,7 @@ from .frame import make_frame
 from .geometry import FluidLayout
 from .grid import CellGrid
 from .kernel import DIM
+from .loops import LoopPlan
 from .pairs import Neighbours
 from .particles import FluidParticles, TermSet, real_array
 from .rates import ContinuityState, Rates
@@ -68,15 +69,17 @@ class Solver:
         self.status = ti.field(float, status.SLOTS)
 
         layout = place_walls(case)
+        self.loops = LoopPlan.for_sizes(len(fluid.position), len(layout.position),
+                                        ti.lang.impl.current_cfg().arch == ti.cpu)
         pad = (layout.depth.max() if len(layout.depth) else 0.0) + self.support
         lower, upper = (-pad, -pad), (self.tank[0] + pad, self.tank[1] + pad)
         self.fluid_grid = CellGrid(lower, upper, self.support, len(fluid.position))
         self.wall_grid = CellGrid(lower, upper, self.support, len(layout.position))
         c2 = sound_speed**2
         rho = self.rho0 * (1.0 + case.fluid.gravity * (fluid.surface - fluid.position[:, 1]) / c2)
-        self.fluid = FluidParticles(fluid.position, fluid.mass, rho, self.terms)
+        self.fluid = FluidParticles(fluid.position, fluid.mass, rho, self.terms, self.loops)
         self.walls = CoupledWalls(case, layout, self.wall_grid.bin_static(layout.position), self.fluid,
-                                  self.terms, sound_speed, tuple(float(v) for v in case.motion.centre))
+                                  self.terms, self.loops, sound_speed, tuple(float(v) for v in case.motion.centre))
         self.pairs = Neighbours(self.fluid, self.fluid_grid, self.walls, self.wall_grid, self.support, n.dx)
         self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.status)
         self.shepard = ShepardFilter(case, self.fluid, self.walls)
@@ -102,6 +105,7 @@ class Solver:
             self._gradients_and_density_rate(frame)
         else:
             self.rates.density_rate(self.pairs, frame)
+        ti.loop_config(serialize=self.loops.serial_light)
         for i in range(self.fluid.n):
             self.fluid.rho[i] += dt * self.fluid.drho[i]
         self.walls.update(self.pairs, frame)
@@ -136,6 +140,7 @@ class Solver:
     def _drift(self, dt: float):
         L, H = ti.static(self.tank)
         e = ti.static(0.5 * self.dx)  # the repulsive row: no fluid particle gets behind it
+        ti.loop_config(serialize=self.loops.serial_light)
         for i in range(self.fluid.n):
             v = self.fluid.v[i] + 0.5 * dt * self.fluid.acc[i]
             old = self.fluid.x[i]
@@ -156,6 +161,7 @@ class Solver:
     @ti.func
     def _kick(self, dt: float):
         fl = self.fluid
+        ti.loop_config(serialize=self.loops.serial_light)
         for i in range(fl.n):
             fl.v[i] += 0.5 * dt * fl.acc[i]
             v, rho = fl.v[i], fl.rho[i]
@@ -164,6 +170,7 @@ class Solver:
             fl.v_s[i] = ti.Vector([v.norm_sqr(), fl.acc[i].norm_sqr()])   # reorder scratch, free here
         # the maxima per block, then one atomic per block: an atomic_max per particle on the
         # same slot serialised the loop (1.3 ms of a 14 ms step at 20k particles)
+        ti.loop_config(serialize=self.loops.serial_light)
         for block in range((fl.n + STATUS_BLOCK - 1) // STATUS_BLOCK):
             top = ti.Vector.zero(float, DIM)
             nu_t = 0.0

@@ -125,11 +125,11 @@ WallSums = ti.types.struct(
 class CoupledWalls:
     """Repulsive and ghost particles, fixed in the tank frame, laid out by cell once."""
 
-    def __init__(self, case: Case, layout: WallLayout, order: np.ndarray, fluid, terms,
+    def __init__(self, case: Case, layout: WallLayout, order: np.ndarray, fluid, terms, loops,
                  sound_speed: float, centre):
         m = len(layout.position)
         self.n = m
-        self.terms = terms
+        self.terms, self.loops = terms, loops
         self.dx = case.numerics.dx
         self.h = case.numerics.h_factor * case.numerics.dx
         self.rho0 = case.fluid.density
@@ -180,10 +180,12 @@ class CoupledWalls:
     def update(self, pairs: ti.template(), frame):
         """Repulsive particles from the fluid, then ghosts from the fluid and the wet
         repulsive particles behind the same face."""
+        ti.loop_config(serialize=self.loops.serial_walls)
         for b in range(self.n):
             if self.kind[b] == REPULSIVE:
                 self._interpolate(pairs, frame, b, False)
         if ti.static(self.terms.ghost_layers):
+            ti.loop_config(serialize=self.loops.serial_walls)
             for b in range(self.n):
                 if self.kind[b] == GHOST:
                     self._interpolate(pairs, frame, b, True)
