@@ -81,12 +81,14 @@ class Simulation:
         self.dt = self._next_dt()
 
     def _evaluate(self):
-        """Accelerations at t = 0: a step of length zero."""
-        self._advance(0.0, False)
+        """Accelerations at t = 0."""
+        self.refresh()
 
     def refresh(self) -> None:
         """Recompute what derives from the particle state (cell order, wall values,
-        corrections, rates) after it was edited in the fields: a step of length zero."""
+        corrections, rates) after it was edited in the fields: two steps of length zero, as
+        the density diffusion uses the previous step's density gradient."""
+        self._advance(0.0, False)
         self._advance(0.0, False)
 
     def _next_dt(self) -> float:

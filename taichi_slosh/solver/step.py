@@ -13,7 +13,6 @@ symplectically:
 Evaluating the pressure with a density that lags the positions (the usual one-evaluation
 leapfrog) is unconditionally unstable for that mode without density diffusion.
 """
-import numpy as np
 import taichi as ti
 
 from ..settings import Case
@@ -25,7 +24,7 @@ from .grid import CellGrid
 from .kernel import DIM
 from .loops import LoopPlan
 from .pairs import Neighbours
-from .particles import FluidParticles, TermSet, real_array
+from .particles import FluidParticles, TermSet
 from .rates import ContinuityState, Rates
 from .walls import CoupledWalls, place_walls
 
@@ -85,9 +84,6 @@ class Solver:
         self.shepard = ShepardFilter(case, self.fluid, self.walls)
         self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, sound_speed)
         self.first_pass = _GradientsAndContinuity(self.corrections, self.rates.continuity)
-        if self.terms.density_gradient:   # the still state's, for the first step's lagged gradient
-            g = np.array([0.0, -self.rho0 * case.fluid.gravity / c2])
-            self.fluid.grad_rho.from_numpy(real_array(np.tile(g, (self.fluid.n, 1))))
 
     @ti.kernel
     def advance(self, dt: float, gx: float, gy: float, angular_velocity: float, angular_acceleration: float,
