@@ -67,6 +67,8 @@ class Simulation:
         self._next_probe = 0.0
         self._next_snapshot = 0.0
         self.wall_time = 0.0
+        from .solver import status
+        self._status_vector = np.zeros(status.SLOTS)   # the step writes its status vector here
         self._evaluate()                       # rates at t = 0 (compiles the kernels)
         self._centre0 = self.centre_of_mass()
         self.setup_time = time.perf_counter() - t0
@@ -75,7 +77,7 @@ class Simulation:
     def _advance(self, dt: float, shepard: bool) -> None:
         from .solver.frame import frame_at
         from .solver.status import StepStatus
-        self._status_vector = self.solver.advance(dt, *frame_at(self.case, self.t), int(shepard))
+        self.solver.advance(dt, *frame_at(self.case, self.t), int(shepard), self._status_vector)
         self.status = StepStatus.from_vector(self._status_vector)
         self._check()
         self.dt = self._next_dt()
@@ -231,7 +233,7 @@ class Simulation:
         self.solver.fluid_grid.count.fill(0)   # zero between bins (a checkpoint of an older revision kept counts)
         for k in self.STATE:
             setattr(self, k, type(getattr(self, k))(numbers[k]))
-        self._status_vector = [float(v) for v in arrays["_status"]]
+        self._status_vector[:] = arrays["_status"]
         self.status = StepStatus.from_vector(self._status_vector)
         self._centre0 = np.asarray(arrays["_centre0"])
         self.series = {name: (list(t), list(v)) for name, (t, v) in series.items()}

@@ -1,8 +1,8 @@
 """Speed: particle-steps per second against N, the cost of each optional term, memory per
 particle and start-up time (cold and with Taichi's offline cache warm).
 
-    python tools/speed_bench.py --quick     # 20k particles only, a minute or two
-    python tools/speed_bench.py             # 20k, 80k and 320k
+    python tools/speed_bench.py --quick     # 3k and 20k particles only, a minute or two
+    python tools/speed_bench.py             # 3k, 20k, 80k and 320k
     python tools/speed_bench.py --arch cuda # on a GPU machine
     python tools/speed_bench.py --compare HEAD~1   # that revision against the working tree,
                                                    # in turn (A B A B), with the ratios
@@ -26,9 +26,10 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 import taichi_slosh as ts  # noqa: E402
 from taichi_slosh.settings import (Case, FluidBlock, Harmonic, Motion, Numerics, Probe, Tank,  # noqa: E402
                                    apply_overrides)
+from taichi_slosh.settings import DEFAULT_PRESET  # noqa: E402
 
 
-def tank(n_particles, moving, preset="improved", probes=True, **settings):
+def tank(n_particles, moving, preset=DEFAULT_PRESET, probes=True, **settings):
     """A 2:1 tank half full, sized to hold about n_particles fluid particles."""
     L, h = 2.0, 0.5
     dx = (L * h / n_particles) ** 0.5
@@ -39,15 +40,27 @@ def tank(n_particles, moving, preset="improved", probes=True, **settings):
     return apply_overrides(case, preset=preset, settings=settings)
 
 
-def rate(case, steps, arch):
+def rate(case, steps, arch, chunks=6):
+    """Particle-steps per second, best of `chunks` runs of `steps` steps (the shared machine's
+    other load only ever slows a chunk down), with the median CPU time over wall time."""
     sim = ts.Simulation(case, arch=arch)
     for _ in range(5):
         sim.step()
-    t0 = time.perf_counter()
-    for _ in range(steps):
-        sim.step()
-    wall = time.perf_counter() - t0
-    return sim.solver.fluid.n * steps / wall, sim
+    best, busy = float("inf"), []
+    for _ in range(chunks):
+        cpu0, t0 = time.process_time(), time.perf_counter()
+        for _ in range(steps):
+            sim.step()
+        wall = time.perf_counter() - t0
+        best = min(best, wall / steps)
+        busy.append((time.process_time() - cpu0) / wall)
+    sim.cpu_per_wall = float(np.median(busy))
+    return sim.solver.fluid.n / best, sim
+
+
+def steps_per_second(sim) -> float:
+    """Steps per simulated second at the current step size."""
+    return 1.0 / sim.dt
 
 
 def field_bytes(sim):
@@ -71,15 +84,16 @@ def startup(case_name, cache_dir):
     return float(out.stdout.strip().splitlines()[-1])
 
 
-COMPARE_SIZES = ((20_000, "improved"), (20_000, "delta"), (3_000, "improved"), (3_000, "delta"))
+COMPARE_SIZES = ((3_000, DEFAULT_PRESET), (20_000, DEFAULT_PRESET), (80_000, DEFAULT_PRESET))
 
 
 def rates_line(steps: int, arch: str) -> str:
     """One JSON line of particle-steps/s for COMPARE_SIZES (run inside the tree measured)."""
     out = {}
     for n, preset in COMPARE_SIZES:
-        r, _ = rate(tank(n, moving=True, preset=preset), max(20, steps * 20_000 // n), arch)
+        r, sim = rate(tank(n, moving=True, preset=preset), max(10, steps * 20_000 // n // 6), arch)
         out[f"{preset} {n}"] = r
+        out[f"{preset} {n} CPU/wall"] = sim.cpu_per_wall
     return json.dumps(out)
 
 
@@ -111,7 +125,7 @@ def compare(rev: str, rounds: int, steps: int, arch: str) -> None:
     for key in runs["A"][0]:
         a = float(np.median([r[key] for r in runs["A"]]))
         b = float(np.median([r[key] for r in runs["B"]]))
-        print(f"  {key:16s} A {a:.3g}  B {b:.3g}  B/A {b / a:.3f}")
+        print(f"  {key:26s} A {a:.3g}  B {b:.3g}  B/A {b / a:.3f}")
 
 
 def main(argv=None):
@@ -140,31 +154,36 @@ def main(argv=None):
     print(f"start-up to the first step (pitch): cold {result['startup']['cold_s']:.2f} s, "
           f"warm {result['startup']['warm_s']:.2f} s", flush=True)
 
-    sizes = [20_000] if args.quick else [20_000, 80_000, 320_000]
+    sizes = [3_000, 20_000] if args.quick else [3_000, 20_000, 80_000, 320_000]
     for n in sizes:
-        r, sim = rate(tank(n, moving=True), max(20, args.steps * 20_000 // n), args.arch)
+        r, sim = rate(tank(n, moving=True), max(10, args.steps * 20_000 // n // 6), args.arch)
         row = {"particles": sim.solver.fluid.n, "virtual": sim.solver.walls.n, "particle_steps_per_s": r,
-               "field_bytes_per_particle": field_bytes(sim)}
+               "ns_per_particle_step": 1e9 / r, "cpu_per_wall": sim.cpu_per_wall,
+               "steps_per_simulated_s": steps_per_second(sim), "field_bytes_per_particle": field_bytes(sim),
+               "serial_loops": [k for k, v in vars(sim.solver.loops).items() if v]}
         result["scaling"].append(row)
-        print(f"N = {row['particles']:7d}: {r:.3g} particle-steps/s (improved, surge), "
+        print(f"N = {row['particles']:7d}: {r:.3g} particle-steps/s ({DEFAULT_PRESET}, surge), "
+              f"{row['ns_per_particle_step']:.0f} ns each, CPU/wall {row['cpu_per_wall']:.2f}, "
+              f"{row['steps_per_simulated_s']:.0f} steps per simulated s, "
               f"{row['field_bytes_per_particle']:.0f} B of fields per particle", flush=True)
 
     n = 20_000
     variants = [
-        ("improved, surge, probes", tank(n, True)),
-        ("improved, still, probes", tank(n, False)),
-        ("improved, still, no probes", tank(n, False, probes=False)),
-        ("improved, kgc off", tank(n, True, kgc=False)),
-        ("improved, turbulence off", tank(n, True, turbulence=False)),
-        ("improved, density correction off", tank(n, True, density_correction_interval=0)),
-        ("improved, kgc and turbulence off", tank(n, True, kgc=False, turbulence=False)),
+        (f"{DEFAULT_PRESET}, surge, probes", tank(n, True)),
+        (f"{DEFAULT_PRESET}, still, probes", tank(n, False)),
+        (f"{DEFAULT_PRESET}, still, no probes", tank(n, False, probes=False)),
+        (f"{DEFAULT_PRESET}, artificial viscosity off", tank(n, True, artificial_viscosity=0.0)),
+        (f"{DEFAULT_PRESET}, density diffusion off", tank(n, True, density_diffusion=0.0)),
+        ("improved, surge", tank(n, True, preset="improved")),
+        ("improved, kgc off", tank(n, True, preset="improved", kgc=False)),
+        ("improved, turbulence off", tank(n, True, preset="improved", turbulence=False)),
         ("delta, surge", tank(n, True, preset="delta")),
         ("traditional, surge", tank(n, True, preset="traditional")),
         ("traditional, still, no probes", tank(n, False, preset="traditional", probes=False)),
-        ("improved, surge, probes, f32", tank(n, True, precision="f32")),  # last: f32 re-initialises Taichi
+        (f"{DEFAULT_PRESET}, surge, probes, f32", tank(n, True, precision="f32")),  # last: f32 re-initialises Taichi
     ]
     for label, case in variants:
-        r, sim = rate(case, args.steps, args.arch)
+        r, sim = rate(case, max(10, args.steps // 6), args.arch)
         result["terms"].append({"variant": label, "particle_steps_per_s": r,
                                 "compiled_terms": sim.stats()["compiled_terms"]})
         print(f"{label:36s} {r:.3g} particle-steps/s  terms: {' '.join(sim.stats()['compiled_terms'])}", flush=True)

@@ -22,6 +22,8 @@ import math
 
 import taichi as ti
 
+LIST_CAPACITY_FACTOR = 3.0   # list room, in neighbours of a regular lattice: compression, clumps
+
 
 @ti.data_oriented
 class Neighbours:
@@ -31,8 +33,7 @@ class Neighbours:
         self.walls = walls
         self.wall_grid = wall_grid
         self.support2 = support * support
-        # three times the neighbours of a regular lattice: room for compression and clumping
-        self.capacity = int(math.ceil(3.0 * math.pi * (support / dx) ** 2))
+        self.capacity = max(1, int(math.ceil(LIST_CAPACITY_FACTOR * math.pi * (support / dx) ** 2)))
         n = max(fluid.n, 1)
         self.neighbour = ti.field(ti.i32, (n, self.capacity))   # fluid j, then virtual b
         self.fluid_count = ti.field(ti.i32, n)

@@ -87,11 +87,12 @@ class Solver:
 
     @ti.kernel
     def advance(self, dt: float, gx: float, gy: float, angular_velocity: float, angular_acceleration: float,
-                shepard: ti.i32) -> ti.types.vector(status.SLOTS, float):
+                shepard: ti.i32, report: ti.types.ndarray(dtype=ti.f64, ndim=1)):
         """The whole step of the module docstring in one kernel: each phase's loop is a
-        top-level loop, so they run in order, each in parallel (launch overhead once).
-        (gx, gy, ...) is the tank frame at the step's end (frame.frame_at). Returns the
-        status vector (a second launch to read it cost 0.2 ms a step)."""
+        top-level loop, so they run in order (launch overhead once). (gx, gy, ...) is the
+        tank frame at the step's end (frame.frame_at). The status vector goes into the numpy
+        array `report`: a second launch to read it cost 0.2 ms a step, and a returned vector
+        75 us more than this."""
         frame = make_frame(gx, gy, angular_velocity, angular_acceleration)
         self._drift(dt)
         self.fluid_grid.bin_counted(self.fluid.n)
@@ -111,7 +112,8 @@ class Solver:
         self._kick(dt)
         if ti.static(self.terms.density_correction):
             self.shepard.apply(self.pairs, shepard)
-        return ti.Vector([self.status[k] for k in ti.static(range(status.SLOTS))])
+        for k in ti.static(range(status.SLOTS)):
+            report[k] = ti.cast(self.status[k], ti.f64)
 
     @ti.func
     def _gradients_and_density_rate(self, frame):
