@@ -141,7 +141,8 @@ class Numerics:
     dx: float = 0.01                 # initial particle spacing, m
     t_end: float = 1.0               # s
     h_factor: float = 1.3            # smoothing length h = h_factor dx
-    cfl: float = 0.25                # dt <= cfl h / (c + |v|max)
+    cfl: float = 0.4                 # dt <= cfl h / (c + |v|max); 0.25 before: same errors on every
+                                     # accuracy bench and registry case, 1.6x the steps (benchmarks.md)
     force_factor: float = 0.25       # dt <= force_factor sqrt(h / |a|max)
     viscous_factor: float = 0.125    # dt <= viscous_factor h^2 / nu
     sound_speed: Optional[float] = None  # m/s; None: from Eq. (9)

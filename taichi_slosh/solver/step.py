@@ -1,13 +1,15 @@
 """The step: which parts a case has, and velocity Verlet with the density as a position-like
 variable, so that the acoustic mode (rho' ~ -div v, v' ~ -grad p) is integrated
 symplectically:
-    v += dt/2 a, x += dt v                       drift      (checks: inside tank, baffles)
+    v += dt/2 a, x += dt v                       drift      (checks: inside tank, baffles; counts cells)
     re-bin and reorder fluid by cell             sort
     virtual particle values from the fluid       walls      (Eq. 29-30)
-    L_i, grad v and Reynolds stresses            gradients  (KGC and/or turbulence only)
-    rho += dt drho(x, v)                         density    (Eq. 5, delta-SPH)
+    one walk per particle, which lists its pairs first pass
+      L_i, grad v, Reynolds stresses              (KGC, turbulence, renormalised diffusion only)
+      drho(x, v)                                 (Eq. 5, delta-SPH)
+    rho += dt drho
     virtual particle values again                walls      (new density and pressure)
-    a(x, rho, v)                                 momentum   (Eq. 6, 24-28)
+    a(x, rho, v) over the listed pairs           momentum   (Eq. 6, 24-28)
     v += dt/2 a                                  kick       (+ max |v|, |a|, finiteness)
     every N steps: Shepard density               (Eq. 10-11)
 Evaluating the pressure with a density that lags the positions (the usual one-evaluation
