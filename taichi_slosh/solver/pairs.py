@@ -73,22 +73,45 @@ class Neighbours:
 
     @ti.func
     def each_listed(self, i, task: ti.template(), state: ti.template()):
-        """`each` for fluid particle i from the step's list (a task without the self pair)."""
+        """`each` for fluid particle i from the step's list (a task without the self pair);
+        a particle with more pairs than the list holds walks its cells instead."""
         ti.static_assert(not task.includes_self, "the list holds no self pairs")
         x = self.fluid.x[i]
-        count = self.count[i]
-        if count <= self.capacity:
-            split = self.fluid_count[i]
-            for k in range(split):
-                j = self.neighbour[i, k]
-                x_ij = x - self.fluid.x[j]
-                task.fluid(i, j, x_ij, x_ij.norm_sqr(), state)
-            for k in range(split, count):
-                b = self.neighbour[i, k]
-                x_ib = x - self.walls.x[b]
-                task.virtual(i, b, x_ib, x_ib.norm_sqr(), state)
-        else:
-            self.each(i, x, task, state)
+        listed = self.count[i] <= self.capacity
+        split = self.fluid_count[i]
+        self._visit(self.fluid_grid, self.fluid.x, i, x, task, state, False, listed, 0, split)
+        self._visit(self.wall_grid, self.walls.x, i, x, task, state, True, listed, split, self.count[i])
+
+    @ti.func
+    def _visit(self, grid: ti.template(), points: ti.template(), i, x, task: ti.template(),
+               state: ti.template(), virtual: ti.template(), listed, first, last):
+        """Slots first..last of the list as one column, or the cell walk: one loop, so each
+        task is compiled in once (a second copy for the walk cost start-up time)."""
+        cell = grid.cell_coords(x)
+        columns = 1
+        if not listed:
+            columns = grid.columns
+        for column in range(columns):
+            begin, end = first, last
+            if not listed:
+                begin, end = grid.column_range(cell, column)
+            for k in range(begin, end):
+                j = k
+                if listed:
+                    j = self.neighbour[i, k]
+                x_ij = x - points[j]
+                r2 = x_ij.norm_sqr()
+                visit = True
+                if not listed:
+                    visit = 0.0 < r2 < self.support2
+                    if ti.static(virtual):
+                        if visit:
+                            visit = self.walls.faces(j, x)
+                if visit:
+                    if ti.static(virtual):
+                        task.virtual(i, j, x_ij, r2, state)
+                    else:
+                        task.fluid(i, j, x_ij, r2, state)
 
     @ti.func
     def each(self, i, x, task: ti.template(), state: ti.template()):
