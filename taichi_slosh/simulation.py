@@ -23,13 +23,15 @@ from .settings import Case, validate
 def solver_fields(root) -> dict:
     """Every Taichi field reachable from the solver's attributes, by its shortest attribute
     path ("fluid.x", "walls.rho", "fluid_grid.order"): found, not listed, so a field a new
-    scheme adds is in the checkpoint too."""
+    scheme adds is in the checkpoint too. An owner's `rebuilt_each_step` names fields that
+    every step writes before it reads them (the pair list), which need no saving."""
     import taichi as ti
     found, seen, queue = {}, {id(root)}, [("", root)]
     while queue:
         prefix, obj = queue.pop(0)
+        skip = getattr(obj, "rebuilt_each_step", ())
         for key, value in sorted(vars(obj).items()):
-            if id(value) in seen:
+            if id(value) in seen or key in skip:
                 continue
             seen.add(id(value))
             path = f"{prefix}{key}"

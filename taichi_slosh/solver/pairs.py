@@ -27,6 +27,10 @@ LIST_CAPACITY_FACTOR = 3.0   # list room, in neighbours of a regular lattice: co
 
 @ti.data_oriented
 class Neighbours:
+    # the step's first pass writes the list before any pass reads it: no checkpoint needs it
+    # (n x 64 int32, 82 MB at 320k particles)
+    rebuilt_each_step = ("neighbour", "fluid_count", "count")
+
     def __init__(self, fluid, fluid_grid, walls, wall_grid, support: float, dx: float):
         self.fluid = fluid
         self.fluid_grid = fluid_grid
