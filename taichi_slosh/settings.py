@@ -661,9 +661,9 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
                f"got {b.height + abs(b.wave_amplitude)}")
         _check(isinstance(b.wave_mode, int) and b.wave_mode >= 1,
                f"{where}.wave_mode: must be an integer >= 1, got {b.wave_mode!r}")
-        across = b.height / n.dx
-        _check(across >= 6, f"numerics.dx: {n.dx} m gives {across:.1f} particles across {where}.height = "
-               f"{b.height} m; need at least 6, so dx <= {b.height / 6:.4g} m")
+        rows = max(1, round(b.height / n.dx))   # as the placement counts them (geometry.spacing)
+        _check(rows >= 6, f"numerics.dx: {n.dx} m gives {rows} particles across {where}.height = "
+               f"{b.height} m; need at least 6, so dx <= {b.height / 5.5:.4g} m")
     _check_blocks_apart(case)
     _check(case.fluid.gravity > 0 or case.motion.moving or n.sound_speed is not None,
            "fluid.gravity: must be > 0 m/s^2 for a tank at rest, or give numerics.sound_speed "

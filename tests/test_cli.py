@@ -76,6 +76,18 @@ def test_bad_case_file_is_rejected_with_the_field(tmp_path, capsys, kwargs, fiel
     assert field in err and err.count("\n") == 1
 
 
+def test_exactly_six_particles_across_is_accepted(tmp_path):
+    # 0.21 / 0.035 = 5.9999...: the check counts rows as the placement does, not the ratio
+    from taichi_slosh.registry import load_case
+    from taichi_slosh.settings import CaseError, validate
+    assert 0.21 / 0.035 < 6
+    case = load_case(write_case(tmp_path, fill=0.21, dx=0.035))
+    validate(case)
+    case.numerics.dx = 0.21 / 5.4
+    with pytest.raises(CaseError, match=r"gives 5 particles across .* dx <= 0.03818"):
+        validate(case)
+
+
 def test_unknown_case_and_option(capsys):
     assert main(["no_such_case"]) == 2
     assert "unknown case" in capsys.readouterr().err
