@@ -1,8 +1,12 @@
 """Soak runs: the paper's long cases at their default resolutions with the default preset, to
 40 s (`pitch` to 20 s), and what each kept; writes docs/reliability.md and a JSON beside it.
+With --registry: every registry case to its own t_end instead.
 
     python tools/soak.py                      # the full soak: over an hour on 2 CPU cores
     python tools/soak.py --t-end 0.5 --out /tmp/soak.md   # a smoke run, labelled as such
+    python tools/soak.py --registry --set numerics.cfl=0.4 --out /tmp/cfl.md
+                                              # every registry case to its own t_end: what a
+                                              # change to a default is checked on
 
 Per case: particles lost (must be 0), the drift of the volume sum(m / rho) and of the centre
 of mass, the density consistency |sum_j m_j W_ij / rho_i - 1| at the end, the extreme wall
@@ -22,17 +26,21 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
 import taichi_slosh as ts  # noqa: E402
-from taichi_slosh.settings import DEFAULT_PRESET, apply_overrides  # noqa: E402
+from taichi_slosh.settings import DEFAULT_PRESET, apply_overrides, parse_value  # noqa: E402
 from taichi_slosh.stability import Soak, soak  # noqa: E402
 
 SOAK_CASES = {"surge": 40.0, "surge_t13": 40.0, "baffle_d40": 40.0, "pitch_pressure_8deg": 40.0, "pitch": 20.0}
 PAGE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "reliability.md")
 
 
-def soak_case(name: str, t_end: float, check_every: float) -> Soak:
-    """The registered case at its own dx with the default preset, no snapshots, to t_end."""
-    case = apply_overrides(ts.load_case(name), preset=DEFAULT_PRESET,
-                           settings={"numerics.t_end": t_end, "numerics.snapshot_interval": 0.0})
+def soak_case(name: str, t_end, check_every: float, settings: dict) -> Soak:
+    """The registered case at its own dx with the default preset and `settings`, no
+    snapshots, to t_end (None: the case's own)."""
+    settings = {"numerics.snapshot_interval": 0.0, **settings}
+    if t_end is not None:
+        settings["numerics.t_end"] = t_end
+    case = apply_overrides(ts.load_case(name), preset=DEFAULT_PRESET, settings=settings)
+    t_end = case.numerics.t_end
     last = [time.perf_counter()]
 
     def progress(sim):
@@ -61,11 +69,14 @@ def pressure_text(s: Soak) -> str:
 
 
 def page(soaks: list[Soak], args, smoke: bool) -> str:
-    head = "Smoke run (NOT the soak)" if smoke else "Soak runs"
+    head = ("Every registry case to its own t_end" if args.registry else
+            "Smoke run (NOT the soak)" if smoke else "Soak runs")
     lines = [f"# Reliability: {head.lower()}", "",
              "Written by `tools/soak.py`; every number below comes from the run it names.", "",
-             f"- command: `python tools/soak.py{' --t-end ' + format(args.t_end, 'g') if args.t_end else ''}"
-             f"{' --cases ' + ' '.join(args.cases) if args.cases != list(SOAK_CASES) else ''}`",
+             f"- command: `python tools/soak.py{' --registry' if args.registry else ''}"
+             f"{' --t-end ' + format(args.t_end, 'g') if args.t_end else ''}"
+             f"{''.join(' --set ' + a for a in args.set)}"
+             f"{' --cases ' + ' '.join(args.cases) if args.cases != default_cases(args) else ''}`",
              f"- commit {git_commit()}, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
              f"{platform.machine()} with {os.cpu_count()} CPU cores, preset `{DEFAULT_PRESET}`, "
              "each case at the dx of its case file", ""]
@@ -93,19 +104,37 @@ def page(soaks: list[Soak], args, smoke: bool) -> str:
     return "\n".join(lines) + "\n"
 
 
+def default_cases(args) -> list[str]:
+    return [name for name, _ in ts.list_cases()] if args.registry else list(SOAK_CASES)
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--registry", action="store_true",
+                   help="every registry case (or --cases) to its own t_end, instead of the soak's long runs")
     p.add_argument("--t-end", type=float, help="end time for every case (a smoke run); default: the soak's")
-    p.add_argument("--cases", nargs="+", default=list(SOAK_CASES), choices=list(SOAK_CASES))
+    p.add_argument("--cases", nargs="+", help=f"default: {', '.join(SOAK_CASES)}, or every registry case")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a setting for every case")
     p.add_argument("--check-every", type=float, default=0.5, help="s between particle checks")
-    p.add_argument("--out", default=PAGE, help="the page to write (a .json lands beside it)")
+    p.add_argument("--out", help="the page to write (a .json lands beside it); default docs/reliability.md, "
+                   "which --registry never overwrites unless named")
     args = p.parse_args(argv)
-    smoke = args.t_end is not None and any(args.t_end < SOAK_CASES[c] for c in args.cases)
+    args.cases = args.cases or default_cases(args)
+    unknown = [c for c in args.cases if c not in default_cases(args)]
+    if unknown:
+        p.error(f"--cases: unknown {', '.join(unknown)}")
+    if args.registry and args.out is None:
+        p.error("--registry needs --out (the soak's page is docs/reliability.md)")
+    args.out = args.out or PAGE
+    if any("=" not in a for a in args.set):
+        p.error("--set: expected KEY=VALUE")
+    settings = {k.strip(): parse_value(v) for k, v in (a.split("=", 1) for a in args.set)}
+    smoke = not args.registry and args.t_end is not None and any(args.t_end < SOAK_CASES[c] for c in args.cases)
     soaks = []
     for name in args.cases:
-        t_end = args.t_end or SOAK_CASES[name]
-        print(f"{name}: to {t_end:g} s", flush=True)
-        soaks.append(soak_case(name, t_end, args.check_every))
+        t_end = args.t_end or (None if args.registry else SOAK_CASES[name])
+        print(f"{name}: to {'its own t_end' if t_end is None else format(t_end, 'g') + ' s'}", flush=True)
+        soaks.append(soak_case(name, t_end, args.check_every, settings))
         s = soaks[-1]
         print(f"  {s.status}, {s.particles_lost} of {s.particles} lost, volume {s.volume_drift:+.2e}, "
               f"{s.wall_time:.0f} s", flush=True)
