@@ -42,7 +42,8 @@ def tank(n_particles, moving, preset=DEFAULT_PRESET, probes=True, **settings):
 
 def rate(case, steps, arch, chunks=6):
     """Particle-steps per second, best of `chunks` runs of `steps` steps (the shared machine's
-    other load only ever slows a chunk down), with the median CPU time over wall time."""
+    other load only ever slows a chunk down), the Simulation, and the median CPU time over
+    wall time."""
     sim = ts.Simulation(case, arch=arch)
     for _ in range(5):
         sim.step()
@@ -54,8 +55,7 @@ def rate(case, steps, arch, chunks=6):
         wall = time.perf_counter() - t0
         best = min(best, wall / steps)
         busy.append((time.process_time() - cpu0) / wall)
-    sim.cpu_per_wall = float(np.median(busy))
-    return sim.solver.fluid.n / best, sim
+    return sim.solver.fluid.n / best, sim, float(np.median(busy))
 
 
 def steps_per_second(sim) -> float:
@@ -91,9 +91,9 @@ def rates_line(steps: int, arch: str) -> str:
     """One JSON line of particle-steps/s for COMPARE_SIZES (run inside the tree measured)."""
     out = {}
     for n, preset in COMPARE_SIZES:
-        r, sim = rate(tank(n, moving=True, preset=preset), max(10, steps * 20_000 // n // 6), arch)
+        r, _, busy = rate(tank(n, moving=True, preset=preset), max(10, steps * 20_000 // n // 6), arch)
         out[f"{preset} {n}"] = r
-        out[f"{preset} {n} CPU/wall"] = sim.cpu_per_wall
+        out[f"{preset} {n} CPU/wall"] = busy
     return json.dumps(out)
 
 
@@ -156,9 +156,9 @@ def main(argv=None):
 
     sizes = [3_000, 20_000] if args.quick else [3_000, 20_000, 80_000, 320_000]
     for n in sizes:
-        r, sim = rate(tank(n, moving=True), max(10, args.steps * 20_000 // n // 6), args.arch)
+        r, sim, busy = rate(tank(n, moving=True), max(10, args.steps * 20_000 // n // 6), args.arch)
         row = {"particles": sim.solver.fluid.n, "virtual": sim.solver.walls.n, "particle_steps_per_s": r,
-               "ns_per_particle_step": 1e9 / r, "cpu_per_wall": sim.cpu_per_wall,
+               "ns_per_particle_step": 1e9 / r, "cpu_per_wall": busy,
                "steps_per_simulated_s": steps_per_second(sim), "field_bytes_per_particle": field_bytes(sim),
                "serial_loops": [k for k, v in vars(sim.solver.loops).items() if v]}
         result["scaling"].append(row)
@@ -183,7 +183,7 @@ def main(argv=None):
         (f"{DEFAULT_PRESET}, surge, probes, f32", tank(n, True, precision="f32")),  # last: f32 re-initialises Taichi
     ]
     for label, case in variants:
-        r, sim = rate(case, max(10, args.steps // 6), args.arch)
+        r, sim, _ = rate(case, max(10, args.steps // 6), args.arch)
         result["terms"].append({"variant": label, "particle_steps_per_s": r,
                                 "compiled_terms": sim.stats()["compiled_terms"]})
         print(f"{label:36s} {r:.3g} particle-steps/s  terms: {' '.join(sim.stats()['compiled_terms'])}", flush=True)

@@ -16,7 +16,8 @@ The step's own passes over the fluid (gradients, continuity, momentum) go throug
 `each_listed`: the pairs of the walk, recorded by the step's first pass (`each_recording`),
 so the later passes skip the cell lookups and the candidates outside the support (about half of
 the 5 x 5 cells around a particle). The list keeps the walk's order, so the sums are the
-walk's, bit for bit. A particle with more neighbours than the list holds walks instead.
+walk's to round-off (1e-15 relative). A particle with more neighbours than the list holds
+walks instead.
 """
 import math
 

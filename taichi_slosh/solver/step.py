@@ -109,8 +109,6 @@ class Solver:
             self.fluid.rho[i] += dt * self.fluid.drho[i]
         self.walls.update(self.pairs, frame)
         self.rates.acceleration(self.pairs, frame)
-        for k in ti.static((status.MAX_SPEED, status.MAX_ACCELERATION, status.MAX_EDDY_VISCOSITY)):
-            self.status[k] = 0.0
         self._kick(dt)
         if ti.static(self.terms.density_correction):
             self.shepard.apply(self.pairs, shepard)
@@ -161,6 +159,8 @@ class Solver:
     @ti.func
     def _kick(self, dt: float):
         fl = self.fluid
+        for k in ti.static((status.MAX_SPEED, status.MAX_ACCELERATION, status.MAX_EDDY_VISCOSITY)):
+            self.status[k] = 0.0
         ti.loop_config(serialize=self.loops.serial_light)
         for i in range(fl.n):
             fl.v[i] += 0.5 * dt * fl.acc[i]
