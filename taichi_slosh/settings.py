@@ -174,6 +174,8 @@ class Features:
     density_diffusion_form: str = "renormalised"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
     artificial_viscosity: float = 0.05  # Monaghan's alpha; 0: off
     viscosity_jump: str = "plain"      # velocity jump the dissipation sees: "plain" (v_i - v_j) | "reconstructed" (less its linear part)
+    hyperviscosity: float = 0.0        # beta: a = -nu4 lap(lap v), nu4 = beta h^3 c, on fluid pairs; damps particle
+                                       # noise as (k h)^4, so a wave (k h << 1) barely feels it; 0: off
     riemann_limiter: float = 0.0       # eta of the low-dissipation Riemann limiter (Zhang, Hu & Adams 2017, about 3); 0: off
 
     def changes(self) -> dict[str, Any]:
@@ -715,6 +717,7 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _check(f.viscosity_jump in ("plain", "reconstructed"),
            f"features.viscosity_jump: must be plain or reconstructed, got {f.viscosity_jump!r}")
     _fraction_range(f.riemann_limiter, "features.riemann_limiter", 0.0, 10.0)
+    _fraction_range(f.hyperviscosity, "features.hyperviscosity", 0.0, 1.0)
 
     # memory: refuse a dx that would not fit
     if memory_bytes is None:

@@ -176,3 +176,35 @@ def test_riemann_limiter_dissipates_slow_noise_at_third_order():
     power = [float((m[:, None] * v * (_acceleration_for(sim, v) - rest)).sum()) for v in (noise, 2 * noise)]
     assert power[0] < 0.0
     assert power[1] / power[0] == pytest.approx(8.0, rel=1e-6)
+
+
+def test_hyperviscosity_leaves_a_linear_flow_alone_and_damps_noise_as_k_to_the_fourth():
+    sim = _still_lattice(artificial_viscosity=0.0, hyperviscosity=0.01)
+    disorder(sim, seed=3, amplitude=0.1)
+    x = _by_particle(sim, sim.solver.fluid.x)
+    m = _by_particle(sim, sim.solver.fluid.mass)
+    rest = _acceleration_for(sim, np.zeros_like(x))
+
+    def damping_rate(v):
+        """-P / (2 K): the rate at which the term alone draws the flow's kinetic energy."""
+        a = _acceleration_for(sim, v) - rest
+        return -float((m[:, None] * v * a).sum()) / float((m[:, None] * v * v).sum()), a
+
+    # a linear flow (locally, every smooth one): lap v less its linear part is zero
+    linear = np.column_stack([0.3 * (x[:, 1] - 0.15), 0.2 * (x[:, 0] - 0.3)])
+    _, a = damping_rate(linear)
+    inside = interior(sim, margin=4.5 * sim.solver.h)[np.argsort(sim.solver.fluid.pid.to_numpy())]
+    assert inside.sum() > 20
+    nu4 = 0.01 * sim.solver.h ** 3 * sim.sound_speed
+    assert np.abs(a[inside]).max() < 1e-9 * nu4 * 0.3 / sim.solver.h ** 3
+    # noise is damped, and momentum is kept (antisymmetric pairs, the fluid alone)
+    noise = np.random.default_rng(5).normal(0.0, 0.01, x.shape)
+    noise_rate, a = damping_rate(noise)
+    assert noise_rate > 0
+    np.testing.assert_allclose((m[:, None] * a).sum(axis=0), 0.0, atol=1e-12 * np.abs(m[:, None] * a).sum())
+    # a smooth mode k h = 0.1 against the noise (k h about 2): (0.1 / 2)^4 = 6e-6
+    k = 0.1 / sim.solver.h
+    wave = np.column_stack([np.sin(k * x[:, 0]) * np.cosh(k * x[:, 1]), -np.cos(k * x[:, 0]) * np.sinh(k * x[:, 1])])
+    wave_rate, _ = damping_rate(1e-3 * wave)
+    assert 0 <= wave_rate < 1e-3 * noise_rate
+

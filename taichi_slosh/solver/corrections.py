@@ -12,6 +12,10 @@ GradientSums = ti.types.struct(
     G=ti.types.matrix(DIM, DIM, float),   # sum V_j (v_j - v_i) (x) grad W: grad v
     D=ti.types.vector(DIM, float),        # sum V_j (rho_j - rho_i) grad W: grad rho
     support=float,                        # sum V_j W_ij, self included: 1 inside the fluid
+    # the hyperviscosity's Laplacian, over the fluid alone: sum_j k_ij v_ij / m_i and sum_j k_ij x_ij / m_i
+    # (terms.laplacian_weight), and M and sum V_j (v_j - v_i) (x) grad W for the velocity's linear part
+    laplacian_v=ti.types.vector(DIM, float), laplacian_x=ti.types.vector(DIM, float),
+    fluid_M=ti.types.matrix(DIM, DIM, float), fluid_G=ti.types.matrix(DIM, DIM, float),
 )
 
 ShepardSums = ti.types.struct(mass=float, volume=float)   # sum m_j W_ij, sum V_j W_ij
@@ -47,6 +51,15 @@ class GradientCorrection:
     def fluid(self, i, j, x_ij, r2, s: ti.template()):
         fl = self.fluid_set
         self._add(s, fl.volume(j), x_ij, r2, fl.v[j], fl.rho[j])
+        if ti.static(self.terms.hyperviscosity):
+            # the fluid alone: walls and surface are free boundaries of the noise filter
+            r = ti.sqrt(r2)
+            k = physics.laplacian_weight(fl.mass[j], s.rho, fl.rho[j], r2, r, self.h)
+            s.laplacian_v += k * (s.v - fl.v[j])
+            s.laplacian_x += k * x_ij
+            V, gw = fl.volume(j), kernel_gradient(x_ij, r, self.h)
+            s.fluid_M += V * gw.outer_product(-x_ij)
+            s.fluid_G += V * (fl.v[j] - s.v).outer_product(gw)
 
     @ti.func
     def virtual(self, i, b, x_ib, r2, s: ti.template()):
@@ -69,7 +82,9 @@ class GradientCorrection:
         fl = self.fluid_set
         return GradientSums(v=fl.v[i], rho=fl.rho[i], M=ti.Matrix.zero(float, DIM, DIM),
                             G=ti.Matrix.zero(float, DIM, DIM), D=ti.Vector.zero(float, DIM),
-                            support=kernel_value(0.0, self.h) * fl.mass[i] / fl.rho[i])
+                            support=kernel_value(0.0, self.h) * fl.mass[i] / fl.rho[i],
+                            laplacian_v=ti.Vector.zero(float, DIM), laplacian_x=ti.Vector.zero(float, DIM),
+                            fluid_M=ti.Matrix.zero(float, DIM, DIM), fluid_G=ti.Matrix.zero(float, DIM, DIM))
 
     @ti.func
     def finish(self, i, s: ti.template()):
@@ -88,6 +103,12 @@ class GradientCorrection:
             fl.support_sum[i] = s.support
         if ti.static(self.terms.density_gradient):
             fl.grad_rho[i] = L @ s.D
+        if ti.static(self.terms.hyperviscosity):
+            # of v_ij less G x_ij, its linear part: a linear field (a wave, locally) leaves nothing,
+            # particle noise all of its Laplacian. Without this, nu_num of the free mode at n = 24
+            # was 9.7e-4 against 6.3e-4 (hyperviscosity 0.02)
+            grad_v = s.fluid_G @ self.blended_inverse(s.fluid_M).transpose()
+            fl.laplacian_v[i] = s.laplacian_v - grad_v @ s.laplacian_x
         if ti.static(self.terms.reconstructed_jump):
             fl.grad_v[i] = s.G @ L.transpose()
         if ti.static(self.terms.turbulence):

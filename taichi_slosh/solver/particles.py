@@ -32,6 +32,7 @@ class TermSet:
     artificial_viscosity: bool   # Monaghan's alpha
     riemann_dissipation: bool    # the limited Riemann-solver dissipation (Zhang, Hu & Adams 2017)
     reconstructed_jump: bool     # the dissipation sees the velocity jump less its linear part
+    hyperviscosity: bool         # -nu4 lap(lap v) against particle noise
     motion: bool                 # tank-frame body force of a moving tank
     rotation: bool               # its rotational part
     baffles: bool                # baffle crossing check
@@ -57,6 +58,7 @@ class TermSet:
             riemann_dissipation=f.riemann_limiter > 0,
             reconstructed_jump=f.viscosity_jump == "reconstructed"
             and (f.artificial_viscosity > 0 or f.riemann_limiter > 0),
+            hyperviscosity=f.hyperviscosity > 0,
             motion=case.motion.moving,
             rotation=case.motion.pitch is not None,
             baffles=len(case.baffles) > 0,
@@ -75,7 +77,7 @@ class TermSet:
     @property
     def gradients(self) -> bool:
         """Whether a step needs the gradient pass (L_i, grad v, grad rho)."""
-        return self.correction_matrix or self.velocity_gradient
+        return self.correction_matrix or self.velocity_gradient or self.hyperviscosity
 
     def compiled(self) -> list[str]:
         return [f.name for f in dc_fields(self) if getattr(self, f.name)]
@@ -109,6 +111,8 @@ class FluidParticles:
         if terms.density_gradient:
             self.grad_rho = ti.Vector.field(DIM, float, n)
             self.grad_rho_previous = ti.Vector.field(DIM, float, n)   # the last step's, in this step's order
+        if terms.hyperviscosity:
+            self.laplacian_v = ti.Vector.field(DIM, float, n)   # lap v_i over the fluid (Morris), for lap(lap v)
         if terms.reconstructed_jump:
             self.grad_v = ti.Matrix.field(DIM, DIM, float, n)
         if terms.turbulence:

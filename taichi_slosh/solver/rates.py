@@ -31,6 +31,7 @@ class Rates:
         self.delta = f.density_diffusion
         self.av_alpha = f.artificial_viscosity
         self.riemann_eta = f.riemann_limiter
+        self.nu4 = f.hyperviscosity * self.h**3 * sound_speed
         self.centre = tuple(float(v) for v in case.motion.centre)
         self.continuity = _Continuity(self)
         self.momentum = _Momentum(self)
@@ -190,6 +191,9 @@ class _Momentum(_RateTask):
             # (v_j = v_i - G x_ij on a linear field), so waves see almost no dissipation
             jump -= 0.5 * (s.G + fl.grad_v[j]) @ x_ij
         s.acc += rt.pair_acceleration(s, x_ij, r2, v_j, jump, rho_j, rt.pressure(rho_j), fl.mass[j], R_j, L_j)
+        if ti.static(rt.terms.hyperviscosity):
+            k = physics.laplacian_weight(fl.mass[j], s.rho, rho_j, r2, ti.sqrt(r2), rt.h)
+            s.acc += physics.hyperviscosity(rt.nu4, k, fl.laplacian_v[i], fl.laplacian_v[j])
 
     @ti.func
     def virtual(self, i, b, x_ib, r2, s: ti.template()):

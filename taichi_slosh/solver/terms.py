@@ -8,7 +8,7 @@ Equation numbers are those of Shao et al. (2012).
 import taichi as ti
 
 from .. import eos
-from .kernel import DIM
+from .kernel import DIM, kernel_derivative
 
 # the equation of state, compiled from its one (numpy-shared) definition
 gauge_pressure = ti.func(eos.gauge_pressure)
@@ -79,6 +79,23 @@ def density_diffusion(delta, h, c, V_j, rho_i, rho_j, hydrostatic_jump, x_ij, r2
     (Fourtakas et al. 2019)."""
     psi = (rho_j - rho_i) - hydrostatic_jump
     return 2.0 * delta * h * c * psi * (-x_ij.dot(grad_w)) / (r2 + 0.01 * h * h) * V_j
+
+
+@ti.func
+def laplacian_weight(m_j, rho_i, rho_j, r2, r, h):
+    """k_ij / m_i of the Laplacian lap v_i = sum_j k_ij (v_i - v_j) / m_i (Morris et al. 1997),
+    k_ij = 4 m_i m_j / (rho_i + rho_j) x_ij . grad W / (r^2 + 0.01 h^2): symmetric in i and j, so
+    sum_i m_i u_i . lap w_i is symmetric in u and w, and never positive for u = w."""
+    return 4.0 * m_j / (rho_i + rho_j) * r * kernel_derivative(r, h) / (r2 + 0.01 * h * h)
+
+
+@ti.func
+def hyperviscosity(nu4, k_ij, laplacian_i, laplacian_j):
+    """-nu4 lap(lap v)_i, one pair's share, k_ij = m_i laplacian_weight. The pair's m_i a_i is
+    antisymmetric (momentum is kept), and with the plain lap v the kinetic energy falls at
+    exactly nu4 sum_i m_i |lap v_i|^2. It damps a mode of wavenumber k as (k h)^4: particle
+    noise (k h ~ 2) ten thousand times faster than a wave with k h = 0.2."""
+    return -nu4 * k_ij * (laplacian_i - laplacian_j)
 
 
 @ti.func
