@@ -208,3 +208,14 @@ def test_hyperviscosity_leaves_a_linear_flow_alone_and_damps_noise_as_k_to_the_f
     wave_rate, _ = damping_rate(1e-3 * wave)
     assert 0 <= wave_rate < 1e-3 * noise_rate
 
+
+def test_low_dissipation_keeps_the_still_tank_still():
+    # the reverse KGC's particle noise grows on a still tank; alpha = 0.05 (`consistent`)
+    # slows it (0.0097 sqrt(g h) at 3 s, n = 10), the (k h)^4 filter holds it
+    case = hydrostatic_case(preset="low_dissipation", dx=0.03, t_end=3.0)
+    sim = ts.Simulation(case)
+    sim.run()
+    g_h = 9.81 * 0.3
+    assert np.abs(sim.velocities()).max() < 4e-3 * np.sqrt(g_h)
+    t, p = sim.probe("bottom")
+    assert abs(np.mean(p[t > 1.0]) / (1000.0 * g_h) - 1) < 0.01
