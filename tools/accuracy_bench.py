@@ -184,6 +184,22 @@ class Trace:
         self.count += 1
 
 
+def wave_energy_kept(t, eta, case, periods=1):
+    """(A_end / A_start)^2 of the first mode at the gauge: the amplitudes of least-squares
+    sinusoids at the linear period (with a mean) over the first and the last `periods` periods."""
+    period = 2 * math.pi / natural_frequency(case.tank.length, case.fluid_blocks[0].height)
+    t, eta = np.asarray(t, float), np.asarray(eta, float)
+
+    def amplitude(window):
+        w = 2 * math.pi / period
+        A = np.column_stack([np.cos(w * t[window]), np.sin(w * t[window]), np.ones(window.sum())])
+        a, b, _ = np.linalg.lstsq(A, eta[window], rcond=None)[0]
+        return math.hypot(a, b)
+    first = t <= t[0] + periods * period
+    last = t >= t[-1] - periods * period
+    return float((amplitude(last) / amplitude(first)) ** 2)
+
+
 def state_metrics(sim, trace, problem):
     """The drifts every row carries (see the module docstring)."""
     case = sim.case
@@ -206,7 +222,10 @@ def state_metrics(sim, trace, problem):
         block = case.fluid_blocks[0]
         wave = RHO * G * block.wave_amplitude**2 * case.tank.length / 4
         lost = (trace.energy[-1] - trace.energy[0]) - (rest_trace.energy[-1] - rest_trace.energy[0])
-        out["wave_energy_kept"] = float(1 + lost / wave)
+        # the energy balance is a small difference of large numbers: the lattice settling
+        # releases about six wave energies in both runs, so it is kept for reference only
+        out["energy_kept_above_still"] = float(1 + lost / wave)
+        out["wave_energy_kept"] = wave_energy_kept(*sim.probe("gauge"), case)
         out["kinetic_over_wave"] = float((max(trace.kinetic) - max(rest_trace.kinetic)) / wave)
     return out
 
