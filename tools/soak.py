@@ -26,20 +26,20 @@ import time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 
 import taichi_slosh as ts  # noqa: E402
-from taichi_slosh.settings import DEFAULT_PRESET, apply_overrides, parse_value  # noqa: E402
+from taichi_slosh.settings import DEFAULT_PRESET, PRESETS, apply_overrides, parse_value  # noqa: E402
 from taichi_slosh.stability import Soak, soak  # noqa: E402
 
 SOAK_CASES = {"surge": 40.0, "surge_t13": 40.0, "baffle_d40": 40.0, "pitch_pressure_8deg": 40.0, "pitch": 20.0}
 PAGE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "reliability.md")
 
 
-def soak_case(name: str, t_end, check_every: float, settings: dict) -> Soak:
-    """The registered case at its own dx with the default preset and `settings`, no
-    snapshots, to t_end (None: the case's own)."""
+def soak_case(name: str, t_end, check_every: float, settings: dict, preset: str = DEFAULT_PRESET) -> Soak:
+    """The registered case at its own dx with `preset` and `settings`, no snapshots, to
+    t_end (None: the case's own)."""
     settings = {"numerics.snapshot_interval": 0.0, **settings}
     if t_end is not None:
         settings["numerics.t_end"] = t_end
-    case = apply_overrides(ts.load_case(name), preset=DEFAULT_PRESET, settings=settings)
+    case = apply_overrides(ts.load_case(name), preset=preset, settings=settings)
     t_end = case.numerics.t_end
     last = [time.perf_counter()]
 
@@ -75,10 +75,11 @@ def page(soaks: list[Soak], args, smoke: bool) -> str:
              "Written by `tools/soak.py`; every number below comes from the run it names.", "",
              f"- command: `python tools/soak.py{' --registry' if args.registry else ''}"
              f"{' --t-end ' + format(args.t_end, 'g') if args.t_end else ''}"
+             f"{' --preset ' + args.preset if args.preset != DEFAULT_PRESET else ''}"
              f"{''.join(' --set ' + a for a in args.set)}"
              f"{' --cases ' + ' '.join(args.cases) if args.cases != default_cases(args) else ''}`",
              f"- commit {git_commit()}, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
-             f"{platform.machine()} with {os.cpu_count()} CPU cores, preset `{DEFAULT_PRESET}`, "
+             f"{platform.machine()} with {os.cpu_count()} CPU cores, preset `{args.preset}`, "
              "each case at the dx of its case file", ""]
     if smoke:
         lines += [f"**This is a smoke run to t_end = {args.t_end:g} s, not the 40 s soak**: it shows that the tool "
@@ -115,6 +116,7 @@ def main(argv=None) -> int:
     p.add_argument("--t-end", type=float, help="end time for every case (a smoke run); default: the soak's")
     p.add_argument("--cases", nargs="+", help=f"default: {', '.join(SOAK_CASES)}, or every registry case")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a setting for every case")
+    p.add_argument("--preset", choices=tuple(PRESETS), default=DEFAULT_PRESET, help="solver preset of every case")
     p.add_argument("--check-every", type=float, default=0.5, help="s between particle checks")
     p.add_argument("--out", help="the page to write (a .json lands beside it); default docs/reliability.md, "
                    "which --registry never overwrites unless named")
@@ -134,7 +136,7 @@ def main(argv=None) -> int:
     for name in args.cases:
         t_end = args.t_end or (None if args.registry else SOAK_CASES[name])
         print(f"{name}: to {'its own t_end' if t_end is None else format(t_end, 'g') + ' s'}", flush=True)
-        soaks.append(soak_case(name, t_end, args.check_every, settings))
+        soaks.append(soak_case(name, t_end, args.check_every, settings, args.preset))
         s = soaks[-1]
         print(f"  {s.status}, {s.particles_lost} of {s.particles} lost, volume {s.volume_drift:+.2e}, "
               f"{s.wall_time:.0f} s", flush=True)
