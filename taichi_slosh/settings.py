@@ -201,9 +201,9 @@ PRESETS: dict[str, dict[str, Any]] = {
     "consistent": dict(boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                        density_diffusion_form="renormalised", artificial_viscosity=0.05),
-    # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: the still tank stays
-    # still and waves are damped half as much, but periods are 1.1-1.3% long below n = 40 and
-    # the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
+    # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
+    # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
+    # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
     "low_dissipation": dict(boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                             kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01),
