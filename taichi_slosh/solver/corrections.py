@@ -37,9 +37,8 @@ class GradientCorrection:
         self.isotropic_coefficient = f.isotropic_coefficient
 
     @ti.func
-    def _add(self, s: ti.template(), V, x_ij, r2, v_j, rho_j):
-        r = ti.sqrt(r2)
-        gw = kernel_gradient(x_ij, r, self.h)
+    def _add(self, s: ti.template(), V, x_ij, r, gw, v_j, rho_j):
+        """One pair's share of the sums; gw = grad_i W_ij at distance r."""
         s.M += V * gw.outer_product(-x_ij)
         if ti.static(self.terms.velocity_gradient):
             s.G += V * (v_j - s.v).outer_product(gw)
@@ -50,20 +49,23 @@ class GradientCorrection:
     @ti.func
     def fluid(self, i, j, x_ij, r2, s: ti.template()):
         fl = self.fluid_set
-        self._add(s, fl.volume(j), x_ij, r2, fl.v[j], fl.rho[j])
+        r = ti.sqrt(r2)
+        gw = kernel_gradient(x_ij, r, self.h)
+        V = fl.volume(j)
+        self._add(s, V, x_ij, r, gw, fl.v[j], fl.rho[j])
         if ti.static(self.terms.hyperviscosity):
             # the fluid alone: walls and surface are free boundaries of the noise filter
-            r = ti.sqrt(r2)
             k = physics.laplacian_weight(fl.mass[j], s.rho, fl.rho[j], r2, r, self.h)
             s.laplacian_v += k * (s.v - fl.v[j])
             s.laplacian_x += k * x_ij
-            V, gw = fl.volume(j), kernel_gradient(x_ij, r, self.h)
             s.fluid_M += V * gw.outer_product(-x_ij)
             s.fluid_G += V * (fl.v[j] - s.v).outer_product(gw)
 
     @ti.func
     def virtual(self, i, b, x_ib, r2, s: ti.template()):
-        self._add(s, self.walls.volume(b), x_ib, r2, self.walls.v[b], self.walls.rho[b])
+        r = ti.sqrt(r2)
+        self._add(s, self.walls.volume(b), x_ib, r, kernel_gradient(x_ib, r, self.h), self.walls.v[b],
+                  self.walls.rho[b])
 
     @ti.func
     def blended_inverse(self, M):
