@@ -1,6 +1,8 @@
 """Taichi's one initialisation per process, shared by the simulation and the renderers."""
 from __future__ import annotations
 
+import functools
+import types
 import warnings
 
 ARCHS = ("cpu", "cuda", "vulkan", "gpu")
@@ -21,7 +23,55 @@ def init_taichi(precision: str = "f64", arch: str = "cpu") -> None:
         ti.reset()
     ti.init(arch=getattr(ti, arch), default_fp=ti.f64 if precision == "f64" else ti.f32,
             offline_cache=True, log_level=ti.WARN)
+    _memoise_front_end()
     _config["current"] = config
+
+
+def _memoise_front_end() -> None:
+    """Taichi 1.7 turns a kernel's Python into IR before it looks in the offline cache, and
+    re-reads and re-parses every ti.func at each of its call sites. Under cProfile, 0.85 s of
+    the 2.9 s that `pitch` takes to build and step once with a warm cache went into the source
+    excerpt written for every AST node (16,000 of them, a TextWrapper each), and more into
+    re-reading the same sources. The same function and node always give the same text, so
+    both are memoised here: the IR, the offline cache key and the error messages are
+    unchanged, and the warm start falls by a fifth (docs/benchmarks.md). A source file
+    edited after its first compile in this process is not re-read (Taichi keeps the kernels
+    compiled from it anyway). Skipped on any other Taichi layout."""
+    try:
+        from taichi.lang import kernel_impl
+        from taichi.lang.ast import ast_transformer_utils
+        context = ast_transformer_utils.ASTTransformerContext
+        context.get_pos_info, kernel_impl.getsourcelines, kernel_impl.getsourcefile, kernel_impl.textwrap
+    except (ImportError, AttributeError):
+        return
+    if getattr(context, "_memoised", False):
+        return
+    position = context.get_pos_info
+    positions = {}
+
+    def get_pos_info(self, node):
+        body = getattr(node, "body", None)
+        key = (self.file, self.lineno_offset, self.indent, self.func.func.__name__, type(node).__name__,
+               node.lineno, node.end_lineno, node.col_offset, node.end_col_offset,
+               body[0].lineno if isinstance(body, list) and body else None)
+        info = positions.get(key)
+        if info is None:
+            info = positions[key] = position(self, node)
+        return info
+
+    lines = functools.lru_cache(maxsize=None)(kernel_impl.getsourcelines)
+
+    def source_lines(function):
+        src, start = lines(function)
+        return list(src), start   # a copy: the caller rewrites its lines
+
+    context.get_pos_info = get_pos_info
+    context.taichi_get_pos_info = position
+    kernel_impl.getsourcefile = functools.lru_cache(maxsize=None)(kernel_impl.getsourcefile)
+    kernel_impl.getsourcelines = source_lines
+    kernel_impl.textwrap = types.SimpleNamespace(fill=functools.lru_cache(maxsize=None)(kernel_impl.textwrap.fill),
+                                                 dedent=functools.lru_cache(maxsize=None)(kernel_impl.textwrap.dedent))
+    context._memoised = True
 
 
 def ensure_taichi(precision: str = "f64") -> None:
