@@ -1,4 +1,4 @@
-import sys, os; root = sys.argv[1]; sys.path.insert(0, root); sys.path.insert(0, root + "/tests"); sys.path.insert(0, root + "/tools")
+import sys; root = sys.argv[1]; sys.path.insert(0, root); sys.path.insert(0, root + "/tests"); sys.path.insert(0, root + "/tools")
 import numpy as np, math
 import taichi_slosh as ts
 from taichi_slosh.settings import apply_overrides
