@@ -11,7 +11,7 @@ GradientSums = ti.types.struct(
     M=ti.types.matrix(DIM, DIM, float),   # sum V_j grad W (x) (x_j - x_i): L_i^-1
     G=ti.types.matrix(DIM, DIM, float),   # sum V_j (v_j - v_i) (x) grad W: grad v
     D=ti.types.vector(DIM, float),        # sum V_j (rho_j - rho_i) grad W: grad rho
-    support=float,                        # sum V_j W_ij, self included: 1 inside the fluid
+    support=float,                        # sum V_j W_ij, self included: 1 inside the fluid (KGC only)
     # the hyperviscosity's Laplacian, over the fluid alone: sum_j k_ij v_ij / m_i and sum_j k_ij x_ij / m_i
     # (terms.laplacian_weight), and M and sum V_j (v_j - v_i) (x) grad W for the velocity's linear part
     laplacian_v=ti.types.vector(DIM, float), laplacian_x=ti.types.vector(DIM, float),
@@ -44,7 +44,8 @@ class GradientCorrection:
             s.G += V * (v_j - s.v).outer_product(gw)
         if ti.static(self.terms.density_gradient):
             s.D += V * (rho_j - s.rho) * gw
-        s.support += V * kernel_value(r, self.h)
+        if ti.static(self.terms.kgc):
+            s.support += V * kernel_value(r, self.h)
 
     @ti.func
     def fluid(self, i, j, x_ij, r2, s: ti.template()):
@@ -102,6 +103,7 @@ class GradientCorrection:
             L = self.blended_inverse(s.M)
         if ti.static(self.terms.correction_matrix):
             fl.L[i] = L
+        if ti.static(self.terms.kgc):
             fl.support_sum[i] = s.support
         if ti.static(self.terms.density_gradient):
             fl.grad_rho[i] = L @ s.D

@@ -107,6 +107,7 @@ class FluidParticles:
         # per-particle gradient data, only where a term needs it
         if terms.correction_matrix:
             self.L = ti.Matrix.field(DIM, DIM, float, n)
+        if terms.kgc:   # where the paper's L_i applies (corrections.bulk)
             self.support_sum = ti.field(float, n)   # sum_j V_j W_ij, fluid and walls: 1 inside
         if terms.density_gradient:
             self.grad_rho = ti.Vector.field(DIM, float, n)
