@@ -11,7 +11,10 @@ _config = {"current": None}
 
 def init_taichi(precision: str = "f64", arch: str = "cpu") -> None:
     """Initialise Taichi for (precision, arch). A later call with other settings
-    re-initialises it, which invalidates every Simulation built before."""
+    re-initialises it, which invalidates every Simulation built before; and the solver's
+    struct types keep the precision of the first one (Taichi fixes `float` when a type is
+    made), so a later f32 run in an f64 process computes its pair sums in f64. For one
+    precision per process, start a new process."""
     import taichi as ti
     config = (precision, arch)
     if _config["current"] == config:

@@ -137,9 +137,15 @@ def main(argv=None):
     p.add_argument("--compare", metavar="REV", help="time revision REV against the working tree, in turn")
     p.add_argument("--rounds", type=int, default=2, help="A B rounds for --compare (default 2)")
     p.add_argument("--rates-line", action="store_true", help=argparse.SUPPRESS)
+    p.add_argument("--f32-line", action="store_true", help=argparse.SUPPRESS)
     args = p.parse_args(argv)
     if args.rates_line:
         print(rates_line(args.steps, args.arch))
+        return
+    if args.f32_line:
+        r, sim, _ = rate(tank(20_000, True, precision="f32"), max(10, args.steps // 6), args.arch)
+        print(json.dumps({"variant": f"{DEFAULT_PRESET}, surge, probes, f32", "particle_steps_per_s": r,
+                          "compiled_terms": sim.stats()["compiled_terms"]}))
         return
     if args.compare:
         compare(args.compare, args.rounds, args.steps, args.arch)
@@ -180,13 +186,20 @@ def main(argv=None):
         ("delta, surge", tank(n, True, preset="delta")),
         ("traditional, surge", tank(n, True, preset="traditional")),
         ("traditional, still, no probes", tank(n, False, preset="traditional", probes=False)),
-        (f"{DEFAULT_PRESET}, surge, probes, f32", tank(n, True, precision="f32")),  # last: f32 re-initialises Taichi
     ]
     for label, case in variants:
         r, sim, _ = rate(case, max(10, args.steps // 6), args.arch)
         result["terms"].append({"variant": label, "particle_steps_per_s": r,
                                 "compiled_terms": sim.stats()["compiled_terms"]})
         print(f"{label:36s} {r:.3g} particle-steps/s  terms: {' '.join(sim.stats()['compiled_terms'])}", flush=True)
+    # f32 in a process of its own: the solver's struct types take the precision Taichi had when
+    # they were first imported, so an f32 run after f64 ones in one process mixes the two
+    out = subprocess.run([sys.executable, os.path.abspath(__file__), "--f32-line", "--steps", str(args.steps),
+                          "--arch", args.arch], capture_output=True, text=True, check=True)
+    row = json.loads(out.stdout.strip().splitlines()[-1])
+    result["terms"].append(row)
+    print(f"{row['variant']:36s} {row['particle_steps_per_s']:.3g} particle-steps/s  terms: "
+          f"{' '.join(row['compiled_terms'])}", flush=True)
     with open(os.path.join(args.out, "speed.json"), "w") as f:
         json.dump(result, f, indent=1)
 
