@@ -22,6 +22,7 @@ Problems:
   pitch_4deg    pitch_pressure_4deg (0.92 m tank, 75% fill, 4 deg at 2 rad/s, 10 s): the worst
                 of P1 and P2's |amplitude / linear theory - 1| (VALIDATION.md 2: 327 and 323 Pa),
                 with their means against rho g depth and the residual after the fit / amplitude
+  pitch_8deg    pitch_pressure_8deg, the same against twice the 4-degree linear swing (VALIDATION.md 2)
 
 Every row also carries the end state's density consistency (p99 of |sum_j m_j W_ij / rho_i
 - 1| over complete supports), the drift of the centre-of-mass height (the last forcing
@@ -130,19 +131,21 @@ def still_water(n_depth):
     return case, error
 
 
-# VALIDATION.md 2: linear pressure swing and hydrostatic mean at P1 (0.06 m) and P2 (0.17 m)
+# VALIDATION.md 2: linear pressure swing and hydrostatic mean at P1 (0.06 m) and P2 (0.17 m),
+# at 4 degrees; the swing is linear in the angle (8 degrees: twice), the mean is not changed
 PITCH_4DEG = {"P1": (327.0, 3973.0), "P2": (323.0, 2894.0)}
 
 
-def pitch_4deg(n_depth):
-    case = ts.load_case("pitch_pressure_4deg")
+def _pitch(case_name, n_depth, scale):
+    case = ts.load_case(case_name)
     case.numerics.dx = case.fluid_blocks[0].height / n_depth
     case.numerics.snapshot_interval = 0.0
     omega = 2 * math.pi / case.motion.pitch.period
 
     def error(sim):
         out = {}
-        for name, (amplitude, mean) in PITCH_4DEG.items():
+        for name, (amplitude_4deg, mean) in PITCH_4DEG.items():
+            amplitude = scale * amplitude_4deg
             t, p = sim.probe(name)
             k = t >= 2.0   # past the start
             A = np.column_stack([np.ones(k.sum()), np.sin(omega * t[k]), np.cos(omega * t[k])])
@@ -156,13 +159,22 @@ def pitch_4deg(n_depth):
     return case, error
 
 
+def pitch_4deg(n_depth):
+    return _pitch("pitch_pressure_4deg", n_depth, 1.0)
+
+
+def pitch_8deg(n_depth):
+    return _pitch("pitch_pressure_8deg", n_depth, 2.0)
+
+
 PROBLEMS = {"hydrostatic": hydrostatic, "free_mode": free_mode, "free_mode_long": free_mode_long, "surge_offres": surge_offres, "surge_t13": surge_t13,
-            "still_water": still_water, "pitch_4deg": pitch_4deg}
+            "still_water": still_water, "pitch_4deg": pitch_4deg, "pitch_8deg": pitch_8deg}
 FULL = {"hydrostatic": [10, 20, 40, 80], "free_mode": [10, 16, 24, 40], "free_mode_long": [20],
         "surge_offres": [10, 15, 20, 30], "surge_t13": [10, 15, 20, 30],
-        "still_water": [10, 20, 40], "pitch_4deg": [15, 31]}
+        "still_water": [10, 20, 40], "pitch_4deg": [15, 31], "pitch_8deg": [15, 31]}
 QUICK = {"hydrostatic": [10, 15, 20, 30], "free_mode": [10, 13, 16, 20], "free_mode_long": [],
-         "surge_offres": [8, 10, 12, 15], "surge_t13": [10], "still_water": [10, 20], "pitch_4deg": [15]}
+         "surge_offres": [8, 10, 12, 15], "surge_t13": [10], "still_water": [10, 20], "pitch_4deg": [15],
+         "pitch_8deg": []}
 
 
 class Trace:
@@ -322,7 +334,8 @@ GAUGE_PROBLEMS = ("free_mode", "surge_offres", "surge_t13")   # judged on a wave
 METRIC = {"hydrostatic": "|p_bottom / rho g h - 1|", "free_mode": "|T / T_linear - 1|",
           "surge_offres": "RMS gauge error / peak", "surge_t13": "RMS difference from linear / peak",
           "wave_decay": "|nu_num| (m^2/s)", "still_water": "|p_bottom / rho g h - 1| over 5-10 s",
-          "pitch_4deg": "max |P amplitude / linear - 1|", "free_mode_long": "|T / T_linear - 1| over 50 periods"}
+          "pitch_4deg": "max |P amplitude / linear - 1|", "pitch_8deg": "max |P amplitude / linear (twice 4 deg) - 1|",
+          "free_mode_long": "|T / T_linear - 1| over 50 periods"}
 
 
 def convergence_order(rows):
