@@ -84,6 +84,14 @@ def startup(case_name, cache_dir):
     return float(out.stdout.strip().splitlines()[-1])
 
 
+def term_row(label, case, steps, arch):
+    """The term-cost table's row for one variant, printed as it is measured."""
+    r, sim, _ = rate(case, max(10, steps // 6), arch)
+    row = {"variant": label, "particle_steps_per_s": r, "compiled_terms": sim.stats()["compiled_terms"]}
+    print(f"{label:36s} {r:.3g} particle-steps/s  terms: {' '.join(row['compiled_terms'])}", flush=True)
+    return row
+
+
 COMPARE_SIZES = ((3_000, DEFAULT_PRESET), (20_000, DEFAULT_PRESET), (80_000, DEFAULT_PRESET))
 
 
@@ -143,9 +151,9 @@ def main(argv=None):
         print(rates_line(args.steps, args.arch))
         return
     if args.f32_line:
-        r, sim, _ = rate(tank(20_000, True, precision="f32"), max(10, args.steps // 6), args.arch)
-        print(json.dumps({"variant": f"{DEFAULT_PRESET}, surge, probes, f32", "particle_steps_per_s": r,
-                          "compiled_terms": sim.stats()["compiled_terms"]}))
+        row = term_row(f"{DEFAULT_PRESET}, surge, probes, f32", tank(20_000, True, precision="f32"), args.steps,
+                       args.arch)
+        print(json.dumps(row))
         return
     if args.compare:
         compare(args.compare, args.rounds, args.steps, args.arch)
@@ -188,18 +196,15 @@ def main(argv=None):
         ("traditional, still, no probes", tank(n, False, preset="traditional", probes=False)),
     ]
     for label, case in variants:
-        r, sim, _ = rate(case, max(10, args.steps // 6), args.arch)
-        result["terms"].append({"variant": label, "particle_steps_per_s": r,
-                                "compiled_terms": sim.stats()["compiled_terms"]})
-        print(f"{label:36s} {r:.3g} particle-steps/s  terms: {' '.join(sim.stats()['compiled_terms'])}", flush=True)
-    # f32 in a process of its own: the solver's struct types take the precision Taichi had when
-    # they were first imported, so an f32 run after f64 ones in one process mixes the two
+        result["terms"].append(term_row(label, case, args.steps, args.arch))
+    # f32 in a process of its own (it prints its row): the solver's struct types take the
+    # precision Taichi had when they were first imported, so an f32 run after f64 ones in one
+    # process mixes the two
     out = subprocess.run([sys.executable, os.path.abspath(__file__), "--f32-line", "--steps", str(args.steps),
                           "--arch", args.arch], capture_output=True, text=True, check=True)
-    row = json.loads(out.stdout.strip().splitlines()[-1])
-    result["terms"].append(row)
-    print(f"{row['variant']:36s} {row['particle_steps_per_s']:.3g} particle-steps/s  terms: "
-          f"{' '.join(row['compiled_terms'])}", flush=True)
+    lines = out.stdout.strip().splitlines()
+    print(lines[-2], flush=True)
+    result["terms"].append(json.loads(lines[-1]))
     with open(os.path.join(args.out, "speed.json"), "w") as f:
         json.dump(result, f, indent=1)
 
