@@ -147,6 +147,9 @@ class Numerics:
     viscous_factor: float = 0.125    # dt <= viscous_factor h^2 / nu
     sound_speed: Optional[float] = None  # m/s; None: from Eq. (9)
     density_variation: float = 0.01  # delta of Eq. (9)
+    position_jitter: float = 0.0     # fluid particles start up to this fraction of dx off the lattice (uniform,
+                                     # seeded): an ensemble of starts measures how far a result is chaotic
+    jitter_seed: int = 0
     precision: str = "f64"
     probe_interval: float = 0.01     # s between probe samples
     snapshot_interval: float = 0.1   # s between particle snapshots; 0: none
@@ -639,6 +642,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _fraction_range(n.force_factor, "numerics.force_factor", 0.01, 1.0)
     _fraction_range(n.viscous_factor, "numerics.viscous_factor", 0.01, 1.0)
     _fraction_range(n.density_variation, "numerics.density_variation", 1e-4, 0.1)
+    _fraction_range(n.position_jitter, "numerics.position_jitter", 0.0, 0.25)
+    _check(n.jitter_seed >= 0, f"numerics.jitter_seed: must be a non-negative integer, got {n.jitter_seed!r}")
     _check(n.precision in ("f32", "f64"), f"numerics.precision: must be f32 or f64, got {n.precision!r}")
     _positive(n.probe_interval, "numerics.probe_interval", "s")
     _check(n.probe_interval >= MIN_INTERVAL,

@@ -62,3 +62,27 @@ def test_volume_is_conserved(improved):
     volume = np.sum(sim.masses() / sim.densities())
     # fluid area L x h, up to the compression rho g h / c^2 of the column
     assert volume == pytest.approx(0.6 * H, rel=0.01)
+
+
+def test_a_jittered_start_stays_within_its_bound_and_repeats_with_its_seed():
+    """numerics.position_jitter moves each fluid particle by at most that fraction of dx on
+    each axis, the same seed gives the same start and another seed another one."""
+    import dataclasses
+    from taichi_slosh.settings import CaseError, validate
+    from taichi_slosh.solver.geometry import place_fluid
+    case = hydrostatic_case(dx=0.03)
+    lattice = place_fluid(case).position
+
+    def start(jitter, seed):
+        c = dataclasses.replace(case, numerics=dataclasses.replace(case.numerics, position_jitter=jitter,
+                                                                    jitter_seed=seed))
+        validate(c)
+        return place_fluid(c).position
+    moved = start(0.1, 3)
+    offset = np.abs(moved - lattice) / 0.03
+    assert offset.max() <= 0.1 and offset.max() > 0.09   # uniform in [-0.1, 0.1] dx: its edge is reached
+    assert np.array_equal(moved, start(0.1, 3))
+    assert not np.array_equal(moved, start(0.1, 4))
+    assert np.array_equal(start(0.0, 3), lattice)
+    with pytest.raises(CaseError, match=r"numerics.position_jitter: must lie in \[0.0, 0.25\], got 0.3"):
+        start(0.3, 0)

@@ -80,7 +80,8 @@ def free_mode(n_depth):
     def error(sim):
         t, eta = sim.probe("gauge")
         period, decay = fitted_wave(t, eta, expected)
-        return {"error": abs(period / expected - 1), "nu_num": numerical_viscosity(decay, L)}
+        return {"error": abs(period / expected - 1), "period_error": period / expected - 1,
+                "nu_num": numerical_viscosity(decay, L)}
     return case, error
 
 
@@ -453,7 +454,28 @@ def summary(rows, out):
                 lines += [f"- {preset} (against n = {finest}): " + ", ".join(f"n = {n}: {d:.3g}" for n, d in diffs.items())
                           for preset, (finest, diffs) in conv.items()]
                 lines.append("")
+        lines += ensembles(pr, problem)
     return "\n".join(lines)
+
+
+def ensembles(rows, problem):
+    """Markdown lines: for the candidates run from several jittered starts (NAME~sK), the mean,
+    the standard deviation and the range of the error (the signed period error for free_mode)
+    at each resolution."""
+    key = {"free_mode": "period_error", "wave_decay": "nu_num"}.get(problem, "error")
+    groups = {}
+    for r in rows:
+        if "~s" in r["preset"] and r["status"] == "ok" and r.get(key) is not None:
+            groups.setdefault((r["preset"].rsplit("~s", 1)[0], r["n_depth"]), []).append(r[key])
+    if not groups:
+        return []
+    lines = [f"Ensembles ({key} over jittered starts): mean, standard deviation, range", "",
+             "| candidate | n | starts | mean | std | min .. max |", "|---|---|---|---|---|---|"]
+    for (name, n), v in sorted(groups.items()):
+        v = np.array(v)
+        lines.append(f"| {name} | {n} | {len(v)} | {v.mean():.3g} | {v.std(ddof=1) if len(v) > 1 else 0:.2g} | "
+                     f"{v.min():.3g} .. {v.max():.3g} |")
+    return lines + [""]
 
 
 def load_rows(path):
@@ -497,6 +519,10 @@ def main(argv=None):
     p.add_argument("--switch", action="append", default=[], metavar="PRESET,KEY=VALUE",
                    help="an extra curve: a preset with single-feature switches, e.g. improved,kgc=off")
     p.add_argument("--resolutions", type=int, nargs="*", help="particles across the depth (overrides the sweep)")
+    p.add_argument("--seeds", type=int, default=0, metavar="K",
+                   help="run every candidate from K starts, each fluid particle moved by up to --jitter dx "
+                        "(numerics.position_jitter, seeds 1..K), shown as NAME~sK, with their spread in the table")
+    p.add_argument("--jitter", type=float, default=1e-6, help="the starts' position_jitter, in dx (default 1e-6)")
     p.add_argument("--out", default="docs/bench")
     p.add_argument("--replot", action="store_true", help="only redo the tables and plots from OUT/accuracy.json")
     p.add_argument("--refit", action="store_true",
@@ -520,6 +546,17 @@ def main(argv=None):
         overrides = {k: ts.settings.parse_value(v) for k, v in (x.split("=") for x in kv)}
         variants.append((preset, overrides))
         names[preset + "".join(f",{k}={v}" for k, v in overrides.items())] = name
+    if args.seeds:
+        # an undamped scheme is chaotic: a 1e-9 change moves its free-mode period by tenths of
+        # a percent, so one run cannot tell two such candidates apart (benchmarks.md, fifth round)
+        ensemble = []
+        for preset, overrides in variants:
+            key = preset + "".join(f",{k}={v}" for k, v in overrides.items())
+            for seed in range(1, args.seeds + 1):
+                o = dict(overrides, position_jitter=args.jitter, jitter_seed=seed)
+                names[preset + "".join(f",{k}={v}" for k, v in o.items())] = f"{names.get(key, key)}~s{seed}"
+                ensemble.append((preset, o))
+        variants = ensemble
     sweep = QUICK if args.quick else FULL
     rows = load_rows(os.path.join(args.out, "accuracy.json"))
     for problem in args.problems:

@@ -43,7 +43,12 @@ def place_fluid(case: Case) -> FluidLayout:
     keep = np.ones(len(pos), bool)
     for b in case.baffles:  # no fluid inside a baffle or on its plate
         keep &= ~((np.abs(pos[:, 0] - b.x) < b.thickness / 2 + dx / 2) & (pos[:, 1] < b.height + dx / 2))
-    return FluidLayout(pos[keep], mass[keep], surf[keep])
+    pos = pos[keep]
+    if case.numerics.position_jitter > 0:
+        # at most dx / 4 off a lattice whose particles sit dx / 2 from every wall: all stay inside
+        rng = np.random.default_rng(case.numerics.jitter_seed)
+        pos = pos + rng.uniform(-1.0, 1.0, pos.shape) * case.numerics.position_jitter * dx
+    return FluidLayout(pos, mass[keep], surf[keep])
 
 
 def cfl_sound_speed(case: Case) -> float:
