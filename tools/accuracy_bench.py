@@ -5,6 +5,8 @@ time, one curve per preset, points labelled by particles across the depth).
     python tools/accuracy_bench.py --quick            # minutes
     python tools/accuracy_bench.py                    # the full sweep, about an hour
     python tools/accuracy_bench.py --problems surge_t13 --presets traditional improved delta
+    python tools/accuracy_bench.py --problems free_mode --presets consistent --seeds 4   # 4 jittered starts:
+                                      # an undamped candidate's period scatters by tenths of a percent
 
 Problems:
   hydrostatic   still 0.3 m fill in a 0.6 x 0.4 m tank: |mean bottom pressure / rho g h - 1|
