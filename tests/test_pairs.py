@@ -1,6 +1,7 @@
 """The step's pair list against the cell walk it replaces."""
 
 import numpy as np
+import taichi as ti
 
 import taichi_slosh as ts
 import taichi_slosh.solver.pairs as pairs
@@ -35,3 +36,34 @@ def test_the_list_and_its_overflow_give_the_walks_sums(monkeypatch):
     assert small == 1                        # every particle overflows: all walk
     assert np.abs(drho - walked_drho).max() <= 1e-9 * np.abs(walked_drho).max()
     assert np.abs(acc - walked_acc).max() <= 1e-9 * np.abs(walked_acc).max()
+
+
+@ti.kernel
+def _seen_from(walls: ti.template(), px: float, py: float, out: ti.types.ndarray()):
+    for b in range(walls.n):
+        out[b] = 1 if walls.faces(b, ti.Vector([px, py])) else 0
+
+
+def test_a_baffle_side_is_seen_only_through_the_face_below_its_top():
+    """A point beside a thin plate sees the rows behind the plate's face on its side where the
+    line of sight crosses the face below the top, and none where it passes over the top."""
+    case = ts.load_case("baffle_d30")
+    case = ts.apply_overrides(case, preset="consistent", settings=dict(dx=0.04, t_end=0.01, snapshot_interval=0.0))
+    sim = ts.Simulation(case)
+    w, dx = sim.solver.walls, case.numerics.dx
+    plate, top = case.baffles[0].x, case.baffles[0].height
+    x, tip = w.x.to_numpy(), w.tip.to_numpy()
+    left_rows = (tip < 1e29) & (x[:, 0] > plate)      # behind the left face
+    out = np.zeros(w.n, dtype=np.int32)
+    for py, hidden in ((top - 2 * dx, 0), (top + 0.5 * dx, 1)):
+        px = plate - 0.5 * dx
+        _seen_from(w, px, py, out)
+        near = left_rows & (np.hypot(x[:, 0] - px, x[:, 1] - py) < 2 * sim.solver.h)
+        crossing = x[:, 1] + (plate - x[:, 0]) / (px - x[:, 0]) * (py - x[:, 1])
+        assert near.sum() >= 3 and (crossing[near] > top).sum() >= hidden
+        assert np.array_equal(out[near] == 1, crossing[near] <= top)
+    # above the top, the row under it is hidden, though the point is on the face's side
+    under = left_rows & (np.abs(x[:, 0] - (plate + 0.5 * dx)) < 1e-9) & (np.abs(x[:, 1] - (top - 0.5 * dx)) < 0.6 * dx)
+    assert under.sum() == 1 and out[under][0] == 0
+    _seen_from(w, plate - 0.5 * dx, top - 2 * dx, out)
+    assert out[under][0] == 1

@@ -28,6 +28,7 @@ from .kernel import DIM, kernel_value
 from .particles import real_array
 
 REPULSIVE, GHOST = 0, 1
+NO_TIP = 1e30
 
 
 # ------------------------------------------------------------------------------ layout
@@ -39,6 +40,7 @@ class WallLayout:
     reach: np.ndarray      # (M,) how far behind the face a fluid particle still sees it
     kind: np.ndarray       # (M,) REPULSIVE or GHOST
     mass: np.ndarray       # (M,)
+    tip: np.ndarray        # (M,) a baffle side's top: seen only through the face below it (NO_TIP: none)
 
     def subset(self, keep: np.ndarray) -> "WallLayout":
         return WallLayout(*(getattr(self, f.name)[keep] for f in dc_fields(WallLayout)))
@@ -51,7 +53,7 @@ class _Rows:
         self.rows = wall_rows(case.numerics.h_factor)
         self.parts = []
 
-    def face(self, start, direction, length, normal, reach):
+    def face(self, start, direction, length, normal, reach, tip=NO_TIP):
         """Rows behind a straight face from `start` along `direction`, normal into the fluid."""
         n, s = spacing(length, self.dx)
         start, direction, normal = (np.asarray(v, float) for v in (start, direction, normal))
@@ -59,7 +61,7 @@ class _Rows:
         for k in range(self.rows):
             depth = (k + 0.5) * self.dx
             p = start + along[:, None] * direction - depth * normal
-            self.add(p, normal, depth, reach, REPULSIVE if k == 0 else GHOST, s * self.dx)
+            self.add(p, normal, depth, reach, REPULSIVE if k == 0 else GHOST, s * self.dx, tip)
 
     def corner(self, point, nx, ny, reach):
         """The square block of virtual particles beyond a convex tank corner."""
@@ -72,11 +74,11 @@ class _Rows:
                 kind = REPULSIVE if a == 0 and b == 0 else GHOST
                 self.add(point[None, :] + offset, normal, depth, reach, kind, self.dx**2)
 
-    def add(self, p, normal, depth, reach, kind, area):
+    def add(self, p, normal, depth, reach, kind, area, tip=NO_TIP):
         p = np.atleast_2d(p)
         m = len(p)
         self.parts.append((p, np.tile(normal, (m, 1)), np.full(m, depth), np.full(m, reach),
-                           np.full(m, kind, dtype=np.int32), np.full(m, self.rho0 * area)))
+                           np.full(m, kind, dtype=np.int32), np.full(m, self.rho0 * area), np.full(m, tip)))
 
     def layout(self) -> WallLayout:
         return WallLayout(*(np.concatenate(c) for c in zip(*self.parts)))
@@ -97,8 +99,8 @@ def place_walls(case: Case) -> WallLayout:
         rows.corner(point, nx, ny, tank_reach)
     for b in case.baffles:
         left, right = b.x - b.thickness / 2, b.x + b.thickness / 2
-        rows.face((left, 0), (0, 1), b.height, (-1, 0), 0.0)
-        rows.face((right, 0), (0, 1), b.height, (1, 0), 0.0)
+        rows.face((left, 0), (0, 1), b.height, (-1, 0), 0.0, tip=b.height)
+        rows.face((right, 0), (0, 1), b.height, (1, 0), 0.0, tip=b.height)
         if b.thickness >= rows.dx:
             rows.face((left, b.height), (1, 0), b.thickness, (0, 1), 0.0)
         else:  # a thin plate's tip: one column under the top edge
@@ -152,14 +154,28 @@ class CoupledWalls:
         self.reach.from_numpy(real_array(layout.reach[order]))
         self.kind.from_numpy(layout.kind[order].astype(np.int32))
         self.mass.from_numpy(real_array(layout.mass[order]))
+        self.has_tips = bool((layout.tip < NO_TIP).any())
+        if self.has_tips:
+            self.tip = ti.field(float, m)
+            self.tip.from_numpy(real_array(layout.tip[order]))
         self.rho.fill(self.rho0)
         self._on_wall = _FluidOnWall(self, fluid)
 
     # ---------------------------------------------------------------- visibility
     @ti.func
     def faces(self, b, x):
-        """True when point x lies on the fluid side of virtual particle b's face."""
-        return (x - self.x[b]).dot(self.normal[b]) > self.depth[b] - self.reach[b] - self.face_tolerance
+        """True when point x lies on the fluid side of virtual particle b's face and, behind a
+        baffle's side, sees b through that face: the line from x to b crosses the face's plane
+        below the baffle's top. Without the second test a particle passing over the top saw the
+        whole of one side's rows and then at once the other's, and the densities there left
+        the spacing (baffle_d30: consistency p99 26%)."""
+        above = (x - self.x[b]).dot(self.normal[b])
+        seen = above > self.depth[b] - self.reach[b] - self.face_tolerance
+        if ti.static(self.has_tips):
+            if seen and self.tip[b] < NO_TIP:
+                crossing = self.x[b][1] + self.depth[b] / ti.max(above, self.face_tolerance) * (x[1] - self.x[b][1])
+                seen = crossing <= self.tip[b] + self.face_tolerance
+        return seen
 
     @ti.func
     def volume(self, b):
