@@ -59,9 +59,10 @@ def test_a_baffle_side_is_seen_only_through_the_face_below_its_top():
         px = plate - 0.5 * dx
         _seen_from(w, px, py, out)
         near = left_rows & (np.hypot(x[:, 0] - px, x[:, 1] - py) < 2 * sim.solver.h)
-        crossing = x[:, 1] + (plate - x[:, 0]) / (px - x[:, 0]) * (py - x[:, 1])
-        assert near.sum() >= 3 and (crossing[near] > top).sum() >= hidden
-        assert np.array_equal(out[near] == 1, crossing[near] <= top)
+        xb = x[near]
+        crossing = xb[:, 1] + (plate - xb[:, 0]) / (px - xb[:, 0]) * (py - xb[:, 1])
+        assert near.sum() >= 3 and (crossing > top).sum() >= hidden
+        assert np.array_equal(out[near] == 1, crossing <= top)
     # above the top, the row under it is hidden, though the point is on the face's side
     under = left_rows & (np.abs(x[:, 0] - (plate + 0.5 * dx)) < 1e-9) & (np.abs(x[:, 1] - (top - 0.5 * dx)) < 0.6 * dx)
     assert under.sum() == 1 and out[under][0] == 0
