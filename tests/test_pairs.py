@@ -5,6 +5,7 @@ import taichi as ti
 
 import taichi_slosh as ts
 import taichi_slosh.solver.pairs as pairs
+from taichi_slosh.solver.walls import NO_TIP
 from helpers import surge_case
 
 
@@ -53,7 +54,7 @@ def test_a_baffle_side_is_seen_only_through_the_face_below_its_top():
     w, dx = sim.solver.walls, case.numerics.dx
     plate, top = case.baffles[0].x, case.baffles[0].height
     x, tip = w.x.to_numpy(), w.tip.to_numpy()
-    left_rows = (tip < 1e29) & (x[:, 0] > plate)      # behind the left face
+    left_rows = (tip < NO_TIP) & (x[:, 0] > plate)      # behind the left face
     out = np.zeros(w.n, dtype=np.int32)
     for py, hidden in ((top - 2 * dx, 0), (top + 0.5 * dx, 1)):
         px = plate - 0.5 * dx

@@ -245,6 +245,11 @@ def state_metrics(sim, trace, problem):
     return out
 
 
+def variant_key(preset, overrides):
+    """A candidate's row label without a name: the preset and its switches, "delta,alpha=0"."""
+    return preset + "".join(f",{k}={v}" for k, v in overrides.items())
+
+
 def run_one(problem, n_depth, preset, overrides, series_dir=None, name=None):
     case, error = PROBLEMS[problem](n_depth)
     case = apply_overrides(case, preset=preset, settings=overrides)
@@ -261,7 +266,7 @@ def run_one(problem, n_depth, preset, overrides, series_dir=None, name=None):
     except ts.SimulationUnstable as e:
         status, metrics = f"unstable: {e}", {"error": float("nan")}
     st = sim.stats()
-    label = name or preset + "".join(f",{k}={v}" for k, v in overrides.items())
+    label = name or variant_key(preset, overrides)
     if series_dir and sim.probes is not None:
         os.makedirs(series_dir, exist_ok=True)
         np.savez_compressed(series_path(series_dir, problem, label, n_depth),
@@ -547,16 +552,16 @@ def main(argv=None):
         preset, *kv = rest.split(",")
         overrides = {k: ts.settings.parse_value(v) for k, v in (x.split("=") for x in kv)}
         variants.append((preset, overrides))
-        names[preset + "".join(f",{k}={v}" for k, v in overrides.items())] = name
+        names[variant_key(preset, overrides)] = name
     if args.seeds:
         # an undamped scheme is chaotic: a 1e-9 change moves its free-mode period by tenths of
         # a percent, so one run cannot tell two such candidates apart (benchmarks.md, fifth round)
         ensemble = []
         for preset, overrides in variants:
-            key = preset + "".join(f",{k}={v}" for k, v in overrides.items())
+            key = variant_key(preset, overrides)
             for seed in range(1, args.seeds + 1):
                 o = dict(overrides, position_jitter=args.jitter, jitter_seed=seed)
-                names[preset + "".join(f",{k}={v}" for k, v in o.items())] = f"{names.get(key, key)}~s{seed}"
+                names[variant_key(preset, o)] = f"{names.get(key, key)}~s{seed}"
                 ensemble.append((preset, o))
         variants = ensemble
     sweep = QUICK if args.quick else FULL
@@ -564,7 +569,7 @@ def main(argv=None):
     for problem in args.problems:
         for preset, overrides in variants:
             for n in args.resolutions or sweep[problem]:
-                key = preset + "".join(f",{k}={v}" for k, v in overrides.items())
+                key = variant_key(preset, overrides)
                 r = run_one(problem, n, preset, overrides, os.path.join(args.out, "series"), names.get(key))
                 new = [r] + derived_rows(r)
                 rows = [o for o in rows if (o["problem"], o["preset"], o["n_depth"]) not in
