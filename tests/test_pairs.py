@@ -69,3 +69,42 @@ def test_a_baffle_side_is_seen_only_through_the_face_below_its_top():
     assert under.sum() == 1 and out[under][0] == 0
     _seen_from(w, plate - 0.5 * dx, top - 2 * dx, out)
     assert out[under][0] == 1
+
+
+@ti.kernel
+def _visit(loop: ti.template(), n: ti.i32, visits: ti.template()):
+    loop.each(n, _count_visit, visits)
+
+
+@ti.func
+def _count_visit(i, visits: ti.template()):
+    ti.atomic_add(visits[i], 1)
+
+
+def test_the_balanced_loop_visits_every_particle_once():
+    from taichi_slosh.solver.loops import BLOCK, BalancedLoop
+    visits = ti.field(ti.i32, 4000)
+    for threads in (2, 3):
+        loop = BalancedLoop(cpu=True, threads=threads)
+        for n in (0, 1, BLOCK - 1, BLOCK, BLOCK + 1, 511, 513, 1000, 3001):
+            visits.fill(0)
+            _visit(loop, n, visits)
+            counts = visits.to_numpy()
+            assert (counts[:n] == 1).all(), (threads, n)
+            assert (counts[n:] == 0).all(), (threads, n)
+
+
+def test_the_step_gives_the_same_bits_with_a_plain_loop(monkeypatch):
+    import taichi_slosh.solver.step as step
+    from taichi_slosh.solver.loops import BalancedLoop
+
+    def state(balanced):
+        # two workers even on one core: they then run one after the other
+        monkeypatch.setattr(step, "BalancedLoop", lambda cpu, threads: BalancedLoop(balanced, 2))
+        sim = ts.Simulation(surge_case(dx=0.04, t_end=0.1, preset="consistent"))
+        assert sim.solver.pair_loop.workers == (2 if balanced else 0)
+        sim.run()
+        return sim.solver.fluid.x.to_numpy(), sim.solver.fluid.v.to_numpy()
+
+    (x, v), (x_plain, v_plain) = state(True), state(False)
+    assert np.array_equal(x, x_plain) and np.array_equal(v, v_plain)

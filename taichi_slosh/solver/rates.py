@@ -83,28 +83,27 @@ class Rates:
         self.fluid_set.drho[i] = drho
 
     @ti.func
-    def density_rate(self, pairs: ti.template(), frame):
-        """Eq. (5) as the step's first pass over the fluid (a case without the gradient pass)."""
-        for i in range(self.fluid_set.n):
-            s = self.continuity_begin(i, frame)
-            pairs.each_recording(i, self.continuity, s)
-            self.continuity_finish(i, s)
+    def density_rate(self, i, pairs: ti.template(), frame):
+        """Eq. (5) for particle i as the step's first pass over the fluid (a case without the
+        gradient pass)."""
+        s = self.continuity_begin(i, frame)
+        pairs.each_recording(i, self.continuity, s)
+        self.continuity_finish(i, s)
 
     # ---------------------------------------------------------------- Eq. (6), (24)
     @ti.func
-    def acceleration(self, pairs: ti.template(), frame):
+    def acceleration(self, i, pairs: ti.template(), frame):
         fl = self.fluid_set
-        for i in range(fl.n):
-            x_i, v_i, rho_i = fl.x[i], fl.v[i], fl.rho[i]
-            s = MomentumState(v=v_i, rho=rho_i, p=self.pressure(rho_i), L=self.centre_correction(i),
-                              R=ti.Matrix.zero(float, DIM, DIM), G=ti.Matrix.zero(float, DIM, DIM),
-                              acc=ti.Vector.zero(float, DIM))
-            if ti.static(self.terms.turbulence):
-                s.R = fl.R[i]
-            if ti.static(self.terms.reconstructed_jump):
-                s.G = fl.grad_v[i]
-            pairs.each_listed(i, self.momentum, s)
-            fl.acc[i] = s.acc + self.body_force(x_i, v_i, frame)
+        x_i, v_i, rho_i = fl.x[i], fl.v[i], fl.rho[i]
+        s = MomentumState(v=v_i, rho=rho_i, p=self.pressure(rho_i), L=self.centre_correction(i),
+                          R=ti.Matrix.zero(float, DIM, DIM), G=ti.Matrix.zero(float, DIM, DIM),
+                          acc=ti.Vector.zero(float, DIM))
+        if ti.static(self.terms.turbulence):
+            s.R = fl.R[i]
+        if ti.static(self.terms.reconstructed_jump):
+            s.G = fl.grad_v[i]
+        pairs.each_listed(i, self.momentum, s)
+        fl.acc[i] = s.acc + self.body_force(x_i, v_i, frame)
 
     @ti.func
     def add_continuity(self, s: ti.template(), m_j, v_ij, grad_w):

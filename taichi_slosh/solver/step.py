@@ -24,7 +24,7 @@ from .frame import make_frame
 from .geometry import FluidLayout
 from .grid import CellGrid
 from .kernel import DIM
-from .loops import LoopPlan
+from .loops import BalancedLoop, LoopPlan
 from .pairs import Neighbours
 from .particles import FluidParticles, TermSet
 from .rates import ContinuityState, Rates
@@ -70,8 +70,9 @@ class Solver:
         self.status = ti.field(float, status.SLOTS)
 
         layout = place_walls(case)
-        self.loops = LoopPlan.for_sizes(len(fluid.position), len(layout.position),
-                                        ti.lang.impl.current_cfg().arch == ti.cpu)
+        config = ti.lang.impl.current_cfg()
+        self.loops = LoopPlan.for_sizes(len(fluid.position), len(layout.position), config.arch == ti.cpu)
+        self.pair_loop = BalancedLoop(config.arch == ti.cpu, config.cpu_max_num_threads)
         pad = (layout.depth.max() if len(layout.depth) else 0.0) + self.support
         lower, upper = (-pad, -pad), (self.tank[0] + pad, self.tank[1] + pad)
         self.fluid_grid = CellGrid(lower, upper, self.support, len(fluid.position))
@@ -100,15 +101,13 @@ class Solver:
         self.fluid_grid.bin_counted(self.fluid.n)
         self.fluid.reorder(self.fluid_grid.order)
         self.walls.update(self.pairs, frame)
-        if ti.static(self.terms.gradients):
-            self._gradients_and_density_rate(frame)
-        else:
-            self.rates.density_rate(self.pairs, frame)
+        self.status[status.KGC_FALLBACKS] = 0.0
+        self.pair_loop.each(self.fluid.n, self._first_pass, frame)
         ti.loop_config(serialize=self.loops.serial_light)
         for i in range(self.fluid.n):
             self.fluid.rho[i] += dt * self.fluid.drho[i]
         self.walls.update(self.pairs, frame)
-        self.rates.acceleration(self.pairs, frame)
+        self.pair_loop.each(self.fluid.n, self._momentum, frame)
         self._kick(dt)
         if ti.static(self.terms.density_correction):
             self.shepard.apply(self.pairs, shepard)
@@ -116,17 +115,22 @@ class Solver:
             report[k] = ti.cast(self.status[k], ti.f64)
 
     @ti.func
-    def _gradients_and_density_rate(self, frame):
-        """The step's first pass over the fluid when it has the gradient pass: one walk for
-        L_i, grad rho, grad v and drho_i. The density diffusion's linear part uses the previous
-        step's grad rho (this walk is what computes the neighbours' new ones): it removes the
-        hydrostatic and linear jump, and one step's lag changes it by O(dt)."""
-        self.status[status.KGC_FALLBACKS] = 0.0
-        for i in range(self.fluid.n):
+    def _first_pass(self, i, frame):
+        """The step's first pass over the fluid, for particle i. With the gradient pass, one
+        walk for L_i, grad rho, grad v and drho_i: the density diffusion's linear part uses the
+        previous step's grad rho (this walk is what computes the neighbours' new ones), which
+        removes the hydrostatic and linear jump, and one step's lag changes it by O(dt)."""
+        if ti.static(self.terms.gradients):
             s = FirstPassState(gradient=self.corrections.begin(i), continuity=self.rates.continuity_begin(i, frame))
             self.pairs.each_recording(i, self.first_pass, s)
             self.corrections.finish(i, s.gradient)
             self.rates.continuity_finish(i, s.continuity)
+        else:
+            self.rates.density_rate(i, self.pairs, frame)
+
+    @ti.func
+    def _momentum(self, i, frame):
+        self.rates.acceleration(i, self.pairs, frame)
 
     @ti.func
     def flag(self, code, i):
