@@ -177,6 +177,8 @@ class Features:
     density_diffusion_form: str = "renormalised"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
     artificial_viscosity: float = 0.05  # Monaghan's alpha; 0: off
     viscosity_jump: str = "plain"      # velocity jump the dissipation sees: "plain" (v_i - v_j) | "reconstructed" (less its linear part)
+    wall_dissipation: str = "normal"   # the jump the dissipation sees in a wall pair: "normal" (its wall-normal part:
+                                       # no numerical friction along a wall) | "full" (v_i - v_b, Eq. 30's no-slip image)
     hyperviscosity: float = 0.0        # beta: a = -nu4 lap(lap v), nu4 = beta h^3 c, on fluid pairs; damps particle
                                        # noise as (k h)^4, so a wave (k h << 1) barely feels it; 0: off
     riemann_limiter: float = 0.0       # eta of the low-dissipation Riemann limiter (Zhang, Hu & Adams 2017, about 3); 0: off
@@ -195,21 +197,23 @@ class Features:
 
 # the switches that tell the schemes apart; every preset sets all of them
 _PAPER_WALLS = dict(boundary="coupled", continuity_walls="mirrored", reverse_kgc=False,
-                    density_diffusion_form="hydrostatic")
+                    density_diffusion_form="hydrostatic", wall_dissipation="full")
 PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
     # a continuity that is the rate of sum_j m_j W_ij (walls at rest), the renormalised
     # delta-SPH term, and Monaghan's alpha = 0.05 against the particle noise the correction
-    # alone lets grow (docs/benchmarks.md, "A consistent default")
+    # alone lets grow (docs/benchmarks.md, "A consistent default"), acting on the wall-normal
+    # jump only in wall pairs ("Sixth round")
     "consistent": dict(boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
-                       density_diffusion_form="renormalised", artificial_viscosity=0.05),
+                       density_diffusion_form="renormalised", artificial_viscosity=0.05, wall_dissipation="normal"),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
     "low_dissipation": dict(boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                             kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
-                            density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01),
+                            density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
+                            wall_dissipation="normal"),
     # the paper's baseline: simple repulsive boundary, no corrections, no turbulence
     "traditional": dict(_PAPER_WALLS, boundary="repulsive", density_correction_interval=0, kgc=False,
                         turbulence=False, density_diffusion=0.0, artificial_viscosity=0.02),
@@ -727,6 +731,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _fraction_range(f.artificial_viscosity, "features.artificial_viscosity", 0.0, 1.0)
     _check(f.viscosity_jump in ("plain", "reconstructed"),
            f"features.viscosity_jump: must be plain or reconstructed, got {f.viscosity_jump!r}")
+    _check(f.wall_dissipation in ("normal", "full"),
+           f"features.wall_dissipation: must be normal or full, got {f.wall_dissipation!r}")
     _fraction_range(f.riemann_limiter, "features.riemann_limiter", 0.0, 10.0)
     _fraction_range(f.hyperviscosity, "features.hyperviscosity", 0.0, 1.0)
 

@@ -165,6 +165,24 @@ def test_reconstructed_jump_leaves_a_smooth_shear_alone():
     assert worst["reconstructed"] < 1e-9 * worst["plain"]
 
 
+def test_the_wall_pairs_dissipation_has_no_friction_along_a_wall():
+    # fluid sliding along the bottom at U: the no-slip image (Eq. 30) makes a tangential jump
+    # 2U in every bottom wall pair, which alpha turns into a drag; the default keeps the jump's
+    # wall-normal part only, which is zero here
+    drag = {}
+    for mode in ("full", "normal"):
+        sim = _still_lattice(wall_dissipation=mode, artificial_viscosity=0.05)
+        x = _by_particle(sim, sim.solver.fluid.x)
+        slide = np.column_stack([np.full(len(x), 0.1), np.zeros(len(x))])
+        a = _acceleration_for(sim, slide) - _acceleration_for(sim, np.zeros_like(slide))
+        h, L = sim.solver.h, sim.case.tank.length
+        bottom = (x[:, 1] < 2 * h) & (x[:, 0] > 3 * h) & (x[:, 0] < L - 3 * h)   # clear of the side walls
+        assert bottom.sum() >= 20
+        drag[mode] = np.abs(a[bottom, 0]).max()
+    assert drag["full"] > 0.1                    # m/s^2; 0.8 here, against g = 9.81
+    assert drag["normal"] < 1e-9 * drag["full"]
+
+
 def test_riemann_limiter_dissipates_slow_noise_at_third_order():
     # beta = min(eta dU / c, 1): on noise far below c the pair pressure is rho eta dU^2 / 2,
     # so the power drawn from the particles scales as |v|^3 (Monaghan's as |v|^2) and is < 0

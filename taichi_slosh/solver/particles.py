@@ -32,6 +32,7 @@ class TermSet:
     artificial_viscosity: bool   # Monaghan's alpha
     riemann_dissipation: bool    # the limited Riemann-solver dissipation (Zhang, Hu & Adams 2017)
     reconstructed_jump: bool     # the dissipation sees the velocity jump less its linear part
+    wall_normal_jump: bool       # in wall pairs it sees only the jump's wall-normal part
     hyperviscosity: bool         # -nu4 lap(lap v) against particle noise
     motion: bool                 # tank-frame body force of a moving tank
     rotation: bool               # its rotational part
@@ -59,6 +60,7 @@ class TermSet:
             reconstructed_jump=f.viscosity_jump == "reconstructed"
             and (f.artificial_viscosity > 0 or f.riemann_limiter > 0),
             hyperviscosity=f.hyperviscosity > 0,
+            wall_normal_jump=f.wall_dissipation == "normal" and (f.artificial_viscosity > 0 or f.riemann_limiter > 0),
             motion=case.motion.moving,
             rotation=case.motion.pitch is not None,
             baffles=len(case.baffles) > 0,

@@ -199,5 +199,13 @@ class _Momentum(_RateTask):
         rt, w = self.rates, self.rates.walls
         # a wall carries the stress of the fluid beside it (zero normal gradient)
         # ... and its correction: L_b = L_i (an identity there would leave p_i (L_i - I) sum grad W)
-        s.acc += rt.pair_acceleration(s, x_ib, r2, w.v[b], s.v - w.v[b], w.rho[b], w.p[b], w.mass[b], s.R, s.L)
+        jump = s.v - w.v[b]
+        if ti.static(rt.terms.wall_normal_jump):
+            # Eq. (30)'s no-slip image doubles the tangential velocity into the jump, and alpha
+            # then makes a numerical boundary layer of viscosity ~ alpha h c / 8 (water's own is
+            # far thinner than dx), which damps the waves and lengthens their period by about as
+            # much (docs/benchmarks.md, "Sixth round"); the normal part still damps a particle
+            # that approaches the wall
+            jump = jump.dot(w.normal[b]) * w.normal[b]
+        s.acc += rt.pair_acceleration(s, x_ib, r2, w.v[b], jump, w.rho[b], w.p[b], w.mass[b], s.R, s.L)
         s.acc += w.repulsion(b, x_ib, ti.sqrt(r2))
