@@ -1,0 +1,10 @@
+#!/bin/bash
+# whole process, in turn: PySPH's example with OpenMP, this revision, ebb7982
+R=${1:-2}
+mkdir -p /tmp/sp/pysph_out
+for r in $(seq $R); do
+  cd /tmp/sp/pysph_out && /usr/bin/time -f "pysph r$r wall %e cpu %U+%S" /tmp/pysph_venv/bin/python -m pysph.examples.sloshing_tank_horizontal --openmp --dx 0.02 --tf 3 -d /tmp/sp/pysph_out/run > /dev/null 2>/tmp/sp/pysph_err.txt; tail -1 /tmp/sp/pysph_err.txt
+  for tree in /work/main /tmp/wt0; do
+    cd $tree && /usr/bin/time -f "$tree r$r wall %e cpu %U+%S" env PYTHONPATH=$tree python -m taichi_slosh surge_t13 --t-end 3 --quiet --overwrite --out /tmp/sp/about_$(basename $tree) 2>&1 | grep wall
+  done
+done
