@@ -177,8 +177,9 @@ class Features:
     density_diffusion_form: str = "renormalised"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
     artificial_viscosity: float = 0.05  # Monaghan's alpha; 0: off
     viscosity_jump: str = "plain"      # velocity jump the dissipation sees: "plain" (v_i - v_j) | "reconstructed" (less its linear part)
-    wall_dissipation: str = "normal"   # the jump the dissipation sees in a wall pair: "normal" (its wall-normal part:
-                                       # no numerical friction along a wall) | "full" (v_i - v_b, Eq. 30's no-slip image)
+    wall_dissipation: str = "full"     # the jump the dissipation sees in a wall pair: "full" (v_i - v_b, Eq. 30's
+                                       # no-slip image) | "normal" (its wall-normal part: no numerical friction along a
+                                       # wall; waves damped half as much, but noisier wall pressures: benchmarks.md)
     hyperviscosity: float = 0.0        # beta: a = -nu4 lap(lap v), nu4 = beta h^3 c, on fluid pairs; damps particle
                                        # noise as (k h)^4, so a wave (k h << 1) barely feels it; 0: off
     riemann_limiter: float = 0.0       # eta of the low-dissipation Riemann limiter (Zhang, Hu & Adams 2017, about 3); 0: off
@@ -202,18 +203,18 @@ PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
     # a continuity that is the rate of sum_j m_j W_ij (walls at rest), the renormalised
     # delta-SPH term, and Monaghan's alpha = 0.05 against the particle noise the correction
-    # alone lets grow (docs/benchmarks.md, "A consistent default"), acting on the wall-normal
-    # jump only in wall pairs ("Sixth round")
+    # alone lets grow (docs/benchmarks.md, "A consistent default"); wall_dissipation="normal"
+    # halves its wave damping but doubles the pitch pressures' noise at n = 31 ("Sixth round")
     "consistent": dict(boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
-                       density_diffusion_form="renormalised", artificial_viscosity=0.05, wall_dissipation="normal"),
+                       density_diffusion_form="renormalised", artificial_viscosity=0.05, wall_dissipation="full"),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
     "low_dissipation": dict(boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                             kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
-                            wall_dissipation="normal"),
+                            wall_dissipation="full"),
     # the paper's baseline: simple repulsive boundary, no corrections, no turbulence
     "traditional": dict(_PAPER_WALLS, boundary="repulsive", density_correction_interval=0, kgc=False,
                         turbulence=False, density_diffusion=0.0, artificial_viscosity=0.02),

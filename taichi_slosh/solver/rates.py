@@ -203,9 +203,8 @@ class _Momentum(_RateTask):
         if ti.static(rt.terms.wall_normal_jump):
             # Eq. (30)'s no-slip image doubles the tangential velocity into the jump, and alpha
             # then makes a numerical boundary layer of viscosity ~ alpha h c / 8 (water's own is
-            # far thinner than dx), which damps the waves and lengthens their period by about as
-            # much (docs/benchmarks.md, "Sixth round"); the normal part still damps a particle
-            # that approaches the wall
+            # far thinner than dx), which damps the waves and lengthens their period; the normal
+            # part still damps a particle that approaches the wall (docs/benchmarks.md, "Sixth round")
             jump = jump.dot(w.normal[b]) * w.normal[b]
         s.acc += rt.pair_acceleration(s, x_ib, r2, w.v[b], jump, w.rho[b], w.p[b], w.mass[b], s.R, s.L)
         s.acc += w.repulsion(b, x_ib, ti.sqrt(r2))
