@@ -167,8 +167,8 @@ def test_reconstructed_jump_leaves_a_smooth_shear_alone():
 
 def test_the_wall_pairs_dissipation_has_no_friction_along_a_wall():
     # fluid sliding along the bottom at U: the no-slip image (Eq. 30) makes a tangential jump
-    # 2U in every bottom wall pair, which alpha turns into a drag; the default keeps the jump's
-    # wall-normal part only, which is zero here
+    # 2U in every bottom wall pair, which alpha turns into a drag; wall_dissipation=normal keeps
+    # the jump's wall-normal part only, which is zero here
     drag = {}
     for mode in ("full", "normal"):
         sim = _still_lattice(wall_dissipation=mode, artificial_viscosity=0.05)

@@ -42,6 +42,7 @@ class TermSet:
     def for_case(cls, case: Case) -> "TermSet":
         f = case.features
         coupled = f.boundary == "coupled"
+        dissipates = f.artificial_viscosity > 0 or f.riemann_limiter > 0   # the terms that act on a velocity jump
         return cls(
             ghost_layers=coupled,
             mls_walls=f.interpolation == "mls",
@@ -57,10 +58,9 @@ class TermSet:
             density_diffusion=f.density_diffusion > 0,
             artificial_viscosity=f.artificial_viscosity > 0,
             riemann_dissipation=f.riemann_limiter > 0,
-            reconstructed_jump=f.viscosity_jump == "reconstructed"
-            and (f.artificial_viscosity > 0 or f.riemann_limiter > 0),
+            reconstructed_jump=f.viscosity_jump == "reconstructed" and dissipates,
             hyperviscosity=f.hyperviscosity > 0,
-            wall_normal_jump=f.wall_dissipation == "normal" and (f.artificial_viscosity > 0 or f.riemann_limiter > 0),
+            wall_normal_jump=f.wall_dissipation == "normal" and dissipates,
             motion=case.motion.moving,
             rotation=case.motion.pitch is not None,
             baffles=len(case.baffles) > 0,
