@@ -178,8 +178,10 @@ class Features:
     artificial_viscosity: float = 0.05  # Monaghan's alpha; 0: off
     viscosity_jump: str = "plain"      # velocity jump the dissipation sees: "plain" (v_i - v_j) | "reconstructed" (less its linear part)
     wall_dissipation: str = "full"     # the jump the dissipation sees in a wall pair: "full" (v_i - v_b, Eq. 30's
-                                       # no-slip image) | "normal" (its wall-normal part: no numerical friction along a
-                                       # wall; waves damped half as much, but noisier wall pressures: benchmarks.md)
+                                       # no-slip image) | "slip" (tangentially a free-slip image: the particle less the
+                                       # fluid beside the wall) | "normal" (its wall-normal part). Both of the last
+                                       # take alpha's friction off the walls: waves damped half as much, but the fill's
+                                       # acoustic ringing reaches the wall pressures (benchmarks.md, sixth, seventh round)
     hyperviscosity: float = 0.0        # beta: a = -nu4 lap(lap v), nu4 = beta h^3 c, on fluid pairs; damps particle
                                        # noise as (k h)^4, so a wave (k h << 1) barely feels it; 0: off
     riemann_limiter: float = 0.0       # eta of the low-dissipation Riemann limiter (Zhang, Hu & Adams 2017, about 3); 0: off
@@ -732,8 +734,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _fraction_range(f.artificial_viscosity, "features.artificial_viscosity", 0.0, 1.0)
     _check(f.viscosity_jump in ("plain", "reconstructed"),
            f"features.viscosity_jump: must be plain or reconstructed, got {f.viscosity_jump!r}")
-    _check(f.wall_dissipation in ("normal", "full"),
-           f"features.wall_dissipation: must be normal or full, got {f.wall_dissipation!r}")
+    _check(f.wall_dissipation in ("full", "slip", "normal"),
+           f"features.wall_dissipation: must be full, slip or normal, got {f.wall_dissipation!r}")
     _fraction_range(f.riemann_limiter, "features.riemann_limiter", 0.0, 10.0)
     _fraction_range(f.hyperviscosity, "features.hyperviscosity", 0.0, 1.0)
 

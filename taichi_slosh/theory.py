@@ -124,3 +124,21 @@ def numerical_viscosity(decay_rate, L, mode=1):
     energy decays as exp(-4 nu k^2 t) (VALIDATION.md 3), so nu = decay_rate / (2 k^2)."""
     k = mode * math.pi / L
     return decay_rate / (2 * k * k)
+
+
+def acoustic_frequency(depth: float, sound_speed: float) -> float:
+    """Hz of the weakly compressible fill's first acoustic mode: a quarter wave over the depth
+    (rigid bottom, free surface). With the artificial c of Eq. (9), c / (4 depth) is tens of Hz,
+    and what it adds to a wall pressure is the model's, not the liquid's (water's would be near
+    1 kHz and far weaker)."""
+    return sound_speed / (4.0 * depth)
+
+
+def split_bands(t, values, cutoff_hz):
+    """values (sampled evenly at t) as the part below cutoff_hz and the part above it, by
+    zeroing Fourier bins: e.g. a wall pressure's hydrodynamic load and its acoustic ringing."""
+    values = np.asarray(values, dtype=float)
+    spectrum = np.fft.rfft(values)
+    frequencies = np.fft.rfftfreq(len(values), float(t[1] - t[0]))
+    low = np.fft.irfft(np.where(frequencies < cutoff_hz, spectrum, 0.0), len(values))
+    return low, values - low

@@ -168,19 +168,31 @@ def test_reconstructed_jump_leaves_a_smooth_shear_alone():
 def test_the_wall_pairs_dissipation_has_no_friction_along_a_wall():
     # fluid sliding along the bottom at U: the no-slip image (Eq. 30) makes a tangential jump
     # 2U in every bottom wall pair, which alpha turns into a drag; wall_dissipation=normal keeps
-    # the jump's wall-normal part only, which is zero here
-    drag = {}
-    for mode in ("full", "normal"):
+    # the jump's wall-normal part only, which is zero here, and slip sees the free-slip image,
+    # U less the fluid's own U beside the wall, also zero. But one particle sliding past its
+    # resting neighbours is damped by the slip image's wall pairs, not by the normal part alone
+    drag, lone = {}, {}
+    for mode in ("full", "normal", "slip"):
         sim = _still_lattice(wall_dissipation=mode, artificial_viscosity=0.05)
         x = _by_particle(sim, sim.solver.fluid.x)
         slide = np.column_stack([np.full(len(x), 0.1), np.zeros(len(x))])
-        a = _acceleration_for(sim, slide) - _acceleration_for(sim, np.zeros_like(slide))
+        rest = _acceleration_for(sim, np.zeros_like(slide))
+        a = _acceleration_for(sim, slide) - rest
         h, L = sim.solver.h, sim.case.tank.length
         bottom = (x[:, 1] < 2 * h) & (x[:, 0] > 3 * h) & (x[:, 0] < L - 3 * h)   # clear of the side walls
         assert bottom.sum() >= 20
         drag[mode] = np.abs(a[bottom, 0]).max()
+        k = np.flatnonzero(bottom)[np.argmin(x[bottom, 1] + np.abs(x[bottom, 0] - L / 2))]   # bottom row, mid tank
+        one = np.zeros_like(slide)
+        one[k, 0] = 0.1
+        lone[mode] = (_acceleration_for(sim, one) - rest)[k, 0]
     assert drag["full"] > 0.1                    # m/s^2; 0.8 here, against g = 9.81
     assert drag["normal"] < 1e-9 * drag["full"]
+    assert drag["slip"] < 1e-9 * drag["full"]
+    # opposed by its fluid neighbours in every mode, and by the wall pairs in full and slip
+    assert lone["normal"] < 0.0
+    assert lone["slip"] < 1.1 * lone["normal"]   # m/s^2: -2.42 against -2.10 (full: -2.58)
+    assert lone["full"] < lone["slip"]
 
 
 def test_riemann_limiter_dissipates_slow_noise_at_third_order():

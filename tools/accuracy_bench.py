@@ -54,7 +54,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 import taichi_slosh as ts  # noqa: E402
 from taichi_slosh.settings import (Case, FluidBlock, Harmonic, Motion, Numerics, Probe, Tank,  # noqa: E402
                                    apply_overrides)
-from taichi_slosh.theory import fitted_wave, natural_frequency, numerical_viscosity, wave_elevation  # noqa: E402
+from taichi_slosh.theory import (acoustic_frequency, fitted_wave, natural_frequency, numerical_viscosity,  # noqa: E402
+                                 split_bands, wave_elevation)
 
 RHO, G = 1000.0, 9.81
 
@@ -144,6 +145,7 @@ def _pitch(case_name, n_depth, scale):
     case.numerics.dx = case.fluid_blocks[0].height / n_depth
     case.numerics.snapshot_interval = 0.0
     omega = 2 * math.pi / case.motion.pitch.period
+    depth = case.still_level
 
     def error(sim):
         out = {}
@@ -156,7 +158,13 @@ def _pitch(case_name, n_depth, scale):
             fit_amplitude = math.hypot(c[1], c[2])
             out[f"{name}_amplitude_error"] = fit_amplitude / amplitude - 1
             out[f"{name}_mean_error"] = c[0] / mean - 1
-            out[f"{name}_residual"] = float(np.std(p[k] - A @ c) / amplitude)
+            residual = p[k] - A @ c
+            out[f"{name}_residual"] = float(np.std(residual) / amplitude)
+            # the residual's two parts: below half the fill's first acoustic mode (the
+            # hydrodynamic transients and harmonics) and above it (the model's acoustic ringing)
+            low, high = split_bands(t[k], residual, 0.5 * acoustic_frequency(depth, sim.solver.sound_speed))
+            out[f"{name}_residual_hydrodynamic"] = float(np.std(low) / amplitude)
+            out[f"{name}_residual_acoustic"] = float(np.std(high) / amplitude)
         out["error"] = max(abs(out["P1_amplitude_error"]), abs(out["P2_amplitude_error"]))
         return out
     return case, error

@@ -33,6 +33,7 @@ class TermSet:
     riemann_dissipation: bool    # the limited Riemann-solver dissipation (Zhang, Hu & Adams 2017)
     reconstructed_jump: bool     # the dissipation sees the velocity jump less its linear part
     wall_normal_jump: bool       # in wall pairs it sees only the jump's wall-normal part
+    wall_slip_jump: bool         # in wall pairs it sees a free-slip image tangentially
     hyperviscosity: bool         # -nu4 lap(lap v) against particle noise
     motion: bool                 # tank-frame body force of a moving tank
     rotation: bool               # its rotational part
@@ -61,6 +62,7 @@ class TermSet:
             reconstructed_jump=f.viscosity_jump == "reconstructed" and dissipates,
             hyperviscosity=f.hyperviscosity > 0,
             wall_normal_jump=f.wall_dissipation == "normal" and dissipates,
+            wall_slip_jump=f.wall_dissipation == "slip" and dissipates,
             motion=case.motion.moving,
             rotation=case.motion.pitch is not None,
             baffles=len(case.baffles) > 0,

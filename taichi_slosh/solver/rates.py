@@ -206,5 +206,10 @@ class _Momentum(_RateTask):
             # far thinner than dx), which damps the waves and lengthens their period; the normal
             # part still damps a particle that approaches the wall (docs/benchmarks.md, "Sixth round")
             jump = jump.dot(w.normal[b]) * w.normal[b]
+        if ti.static(rt.terms.wall_slip_jump):
+            # ... or, tangentially, a free-slip image: the particle's velocity less that of the
+            # fluid beside the wall (w.v = -that, Eq. 30), so the noise is damped, the shear not
+            n = w.normal[b]
+            jump += 2.0 * (w.v[b] - w.v[b].dot(n) * n)
         s.acc += rt.pair_acceleration(s, x_ib, r2, w.v[b], jump, w.rho[b], w.p[b], w.mass[b], s.R, s.L)
         s.acc += w.repulsion(b, x_ib, ti.sqrt(r2))
