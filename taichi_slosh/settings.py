@@ -177,7 +177,7 @@ class Features:
     density_diffusion_form: str = "renormalised"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
     artificial_viscosity: float = 0.05  # Monaghan's alpha; 0: off
     viscosity_jump: str = "plain"      # velocity jump the dissipation sees: "plain" (v_i - v_j) | "reconstructed" (less its linear part)
-    wall_dissipation: str = "full"     # the jump the dissipation sees in a wall pair: "full" (v_i - v_b, Eq. 30's
+    wall_dissipation: str = "slip"     # the jump the dissipation sees in a wall pair: "full" (v_i - v_b, Eq. 30's
                                        # no-slip image) | "slip" (tangentially a free-slip image: the particle less the
                                        # fluid beside the wall) | "normal" (its wall-normal part). Both of the last
                                        # take alpha's friction off the walls: waves damped half as much, but the fill's
@@ -185,6 +185,9 @@ class Features:
     hyperviscosity: float = 0.0        # beta: a = -nu4 lap(lap v), nu4 = beta h^3 c, on fluid pairs; damps particle
                                        # noise as (k h)^4, so a wave (k h << 1) barely feels it; 0: off
     riemann_limiter: float = 0.0       # eta of the low-dissipation Riemann limiter (Zhang, Hu & Adams 2017, about 3); 0: off
+    bulk_viscosity: float = 1.5        # beta: the momentum sees p + zeta drho/dt, zeta = beta h c, a bulk viscosity that
+                                       # damps compression only: the fill's acoustic modes, which the artificial c of
+                                       # Eq. (9) puts on the wall pressures; gravity waves are nearly divergence-free; 0: off
 
     def changes(self) -> dict[str, Any]:
         """The switches set away from the preset's own values."""
@@ -200,23 +203,25 @@ class Features:
 
 # the switches that tell the schemes apart; every preset sets all of them
 _PAPER_WALLS = dict(boundary="coupled", continuity_walls="mirrored", reverse_kgc=False,
-                    density_diffusion_form="hydrostatic", wall_dissipation="full")
+                    density_diffusion_form="hydrostatic", wall_dissipation="full", bulk_viscosity=0.0)
 PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
     # a continuity that is the rate of sum_j m_j W_ij (walls at rest), the renormalised
     # delta-SPH term, and Monaghan's alpha = 0.05 against the particle noise the correction
-    # alone lets grow (docs/benchmarks.md, "A consistent default"); wall_dissipation="normal"
-    # halves its wave damping but doubles the pitch pressures' noise at n = 31 ("Sixth round")
+    # alone lets grow (docs/benchmarks.md, "A consistent default"); alpha without its
+    # friction along the walls (slip), which halves the wave damping, and a bulk viscosity
+    # for the fill's acoustic mode, which that friction used to damp ("Seventh round")
     "consistent": dict(boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
-                       density_diffusion_form="renormalised", artificial_viscosity=0.05, wall_dissipation="full"),
+                       density_diffusion_form="renormalised", artificial_viscosity=0.05, wall_dissipation="slip",
+                       bulk_viscosity=1.5),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
     "low_dissipation": dict(boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                             kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
-                            wall_dissipation="full"),
+                            wall_dissipation="full", bulk_viscosity=0.0),
     # the paper's baseline: simple repulsive boundary, no corrections, no turbulence
     "traditional": dict(_PAPER_WALLS, boundary="repulsive", density_correction_interval=0, kgc=False,
                         turbulence=False, density_diffusion=0.0, artificial_viscosity=0.02),
@@ -738,6 +743,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
            f"features.wall_dissipation: must be full, slip or normal, got {f.wall_dissipation!r}")
     _fraction_range(f.riemann_limiter, "features.riemann_limiter", 0.0, 10.0)
     _fraction_range(f.hyperviscosity, "features.hyperviscosity", 0.0, 1.0)
+    # 3 held a released column at the CFL step, 6 did not (benchmarks.md, seventh round)
+    _fraction_range(f.bulk_viscosity, "features.bulk_viscosity", 0.0, 3.0)
 
     # memory: refuse a dx that would not fit
     if memory_bytes is None:

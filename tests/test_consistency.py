@@ -131,7 +131,9 @@ def _by_particle(sim, field):
 
 def _still_lattice(**settings):
     """The small tank at rest with equal densities (p = 0 in the fluid) and no laminar
-    viscosity: what acts on the velocity is the dissipation alone."""
+    viscosity: what acts on the velocity is the dissipation alone (the bulk viscosity only
+    where a test asks for it)."""
+    settings.setdefault("bulk_viscosity", 0.0)
     case = hydrostatic_case(preset="consistent", dx=0.02, t_end=0.01, **settings)
     case.fluid.viscosity = 0.0
     sim = ts.Simulation(case)
@@ -193,6 +195,34 @@ def test_the_wall_pairs_dissipation_has_no_friction_along_a_wall():
     assert lone["normal"] < 0.0
     assert lone["slip"] < 1.1 * lone["normal"]   # m/s^2: -2.42 against -2.10 (full: -2.58)
     assert lone["full"] < lone["slip"]
+
+
+def test_bulk_viscosity_is_zeta_grad_div_v_and_spares_a_rotation():
+    # p + zeta drho/dt is a bulk viscosity, a = zeta grad(div v). drho = sum_j m_j v_ij . grad W_ij
+    # vanishes pair by pair for a rigid rotation (grad W lies along x_ij), so a vortex feels
+    # nothing, while u = U sin(k x) gets -zeta k^2 U sin(k x); on noise it draws power
+    sim = _still_lattice(artificial_viscosity=0.0, bulk_viscosity=1.0)
+    x = _by_particle(sim, sim.solver.fluid.x)
+    centre = x.mean(axis=0)
+    rest = _acceleration_for(sim, np.zeros_like(x))
+    inside = interior(sim, margin=4.5 * sim.solver.h)[np.argsort(sim.solver.fluid.pid.to_numpy())]
+    assert inside.sum() > 20
+    k, U = 2 * np.pi / sim.case.tank.length, 0.1
+    wave = np.column_stack([U * np.sin(k * x[:, 0]), np.zeros(len(x))])
+    squeezed = (_acceleration_for(sim, wave) - rest)[inside, 0]
+    zeta = 1.0 * sim.solver.h * sim.sound_speed
+    exact = -zeta * k**2 * U * np.sin(k * x[inside, 0])
+    assert np.abs(squeezed - exact).max() < 0.1 * np.abs(exact).max()
+    rotation = np.column_stack([-(x[:, 1] - centre[1]), x[:, 0] - centre[0]])   # 1 rad/s
+    turned = np.abs(_acceleration_for(sim, rotation) - rest)[inside].max()
+    assert turned < 1e-9 * np.abs(exact).max()
+    noise = np.random.default_rng(3).normal(0.0, 0.01, x.shape)
+    m = _by_particle(sim, sim.solver.fluid.mass)
+    power = [float((m[:, None] * v * (_acceleration_for(sim, v) - rest)).sum()) for v in (noise, 2 * noise)]
+    assert power[0] < 0.0
+    # linear in v, a viscosity, but for the ghosts' pressure, which is clipped at zero (walls
+    # push, they do not pull): 3.9991
+    assert power[1] / power[0] == pytest.approx(4.0, rel=1e-3)
 
 
 def test_riemann_limiter_dissipates_slow_noise_at_third_order():

@@ -20,18 +20,26 @@ def test_split_bands_separates_a_load_from_its_acoustic_ringing():
     assert np.abs(high - ringing).max() < 1e-9
 
 
-def test_a_released_column_rings_at_the_acoustic_frequency():
-    # the still tank started at rho0 everywhere instead of hydrostatically: gravity compresses
-    # the column, and its bottom pressure rings at c / (4 H) (20.2 Hz here); the SPH column
-    # is effectively about 0.75 dx deeper (19.4 Hz at dx = 0.015, 18.8 Hz at 0.03)
-    case = hydrostatic_case("consistent", dx=0.015, t_end=0.3)
+def _released_column(**settings):
+    """The still tank started at rho0 everywhere instead of hydrostatically: gravity compresses
+    the column, and its bottom pressure rings about rho g H."""
+    case = hydrostatic_case("consistent", dx=0.015, t_end=0.3, **settings)
     case.numerics.probe_interval = 0.001
     sim = ts.Simulation(case)
     sim.solver.fluid.rho.fill(case.fluid.density)
     sim.run()
     t, p = sim.probe("bottom")
-    mean = 1000.0 * 9.81 * 0.3
-    upward = np.where((p[:-1] < mean) & (p[1:] >= mean))[0]
-    period = np.diff(t[upward]).mean()
+    return sim, t, p - 1000.0 * 9.81 * 0.3
+
+
+def test_a_released_column_rings_at_the_acoustic_frequency_and_a_bulk_viscosity_damps_it():
+    # c / (4 H) is 20.2 Hz here; the SPH column acts about 0.75 dx deeper (19.4 Hz at
+    # dx = 0.015, 18.8 Hz at 0.03). zeta = 1.5 h c takes the ringing down by more than 3x in
+    # 0.15 s (the default's own damping: about 1.3 /s)
+    sim, t, ringing = _released_column(bulk_viscosity=0.0)
+    upward = np.where((ringing[:-1] < 0) & (ringing[1:] >= 0))[0]
     assert len(upward) >= 5
-    assert abs(1.0 / period / acoustic_frequency(0.3, sim.sound_speed) - 1) < 0.06
+    assert abs(1.0 / np.diff(t[upward]).mean() / acoustic_frequency(0.3, sim.sound_speed) - 1) < 0.06
+    _, _, damped = _released_column(bulk_viscosity=1.5)
+    late = t >= 0.15
+    assert damped[late].std() < 0.3 * ringing[late].std()

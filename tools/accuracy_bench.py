@@ -23,7 +23,9 @@ Problems:
                 with its noise (std / rho g h) and the largest speed at the end / sqrt(g h)
   pitch_4deg    pitch_pressure_4deg (0.92 m tank, 75% fill, 4 deg at 2 rad/s, 10 s): the worst
                 of P1 and P2's |amplitude / linear theory - 1| (VALIDATION.md 2: 327 and 323 Pa),
-                with their means against rho g depth and the residual after the fit / amplitude
+                with their means against rho g depth and the residual after the fit / amplitude:
+                in all, below and above half the fill's acoustic mode c / (4 depth), and as
+                noise, once the first mode's free oscillation (excited by the start) is fitted too
   pitch_8deg    pitch_pressure_8deg, the same against twice the 4-degree linear swing (VALIDATION.md 2)
 
 Every row also carries the end state's density consistency (p99 of |sum_j m_j W_ij / rho_i
@@ -146,6 +148,7 @@ def _pitch(case_name, n_depth, scale):
     case.numerics.snapshot_interval = 0.0
     omega = 2 * math.pi / case.motion.pitch.period
     depth = case.still_level
+    omega_1 = natural_frequency(case.tank.length, depth)
 
     def error(sim):
         out = {}
@@ -165,6 +168,12 @@ def _pitch(case_name, n_depth, scale):
             low, high = split_bands(t[k], residual, 0.5 * acoustic_frequency(depth, sim.solver.sound_speed))
             out[f"{name}_residual_hydrodynamic"] = float(np.std(low) / amplitude)
             out[f"{name}_residual_acoustic"] = float(np.std(high) / amplitude)
+            # and what is left once the first mode's free oscillation is fitted too: linear
+            # theory from rest is the steady response plus free modes, and the start excites
+            # the first (0.88 Hz), which decays at the scheme's damping, not water's
+            with_mode = np.column_stack([A] + [f(omega_1 * t[k]) * t[k] ** e for e in (0, 1) for f in (np.sin, np.cos)])
+            c_mode, *_ = np.linalg.lstsq(with_mode, p[k], rcond=None)
+            out[f"{name}_noise"] = float(np.std(p[k] - with_mode @ c_mode) / amplitude)
         out["error"] = max(abs(out["P1_amplitude_error"]), abs(out["P2_amplitude_error"]))
         return out
     return case, error

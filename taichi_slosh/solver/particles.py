@@ -34,6 +34,7 @@ class TermSet:
     reconstructed_jump: bool     # the dissipation sees the velocity jump less its linear part
     wall_normal_jump: bool       # in wall pairs it sees only the jump's wall-normal part
     wall_slip_jump: bool         # in wall pairs it sees a free-slip image tangentially
+    bulk_viscosity: bool         # the momentum's pressure carries zeta drho/dt
     hyperviscosity: bool         # -nu4 lap(lap v) against particle noise
     motion: bool                 # tank-frame body force of a moving tank
     rotation: bool               # its rotational part
@@ -63,6 +64,7 @@ class TermSet:
             hyperviscosity=f.hyperviscosity > 0,
             wall_normal_jump=f.wall_dissipation == "normal" and dissipates,
             wall_slip_jump=f.wall_dissipation == "slip" and dissipates,
+            bulk_viscosity=f.bulk_viscosity > 0,
             motion=case.motion.moving,
             rotation=case.motion.pitch is not None,
             baffles=len(case.baffles) > 0,

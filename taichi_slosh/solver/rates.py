@@ -32,6 +32,7 @@ class Rates:
         self.av_alpha = f.artificial_viscosity
         self.riemann_eta = f.riemann_limiter
         self.nu4 = f.hyperviscosity * self.h**3 * sound_speed
+        self.zeta = f.bulk_viscosity * self.h * sound_speed
         self.centre = tuple(float(v) for v in case.motion.centre)
         self.continuity = _Continuity(self)
         self.momentum = _Momentum(self)
@@ -57,6 +58,16 @@ class Rates:
     @ti.func
     def pressure(self, rho):
         return physics.gauge_pressure(rho, self.rho0, self.c2)
+
+    @ti.func
+    def momentum_pressure(self, j):
+        """What the pressure term of Eq. (6) sees for fluid particle j: the equation of state's
+        pressure and, with a bulk viscosity, -rho zeta div v = zeta drho/dt (this step's rate)."""
+        fl = self.fluid_set
+        p = self.pressure(fl.rho[j])
+        if ti.static(self.terms.bulk_viscosity):
+            p += self.zeta * fl.drho[j]
+        return p
 
     # ---------------------------------------------------------------- Eq. (5)
     @ti.func
@@ -95,7 +106,7 @@ class Rates:
     def acceleration(self, i, pairs: ti.template(), frame):
         fl = self.fluid_set
         x_i, v_i, rho_i = fl.x[i], fl.v[i], fl.rho[i]
-        s = MomentumState(v=v_i, rho=rho_i, p=self.pressure(rho_i), L=self.centre_correction(i),
+        s = MomentumState(v=v_i, rho=rho_i, p=self.momentum_pressure(i), L=self.centre_correction(i),
                           R=ti.Matrix.zero(float, DIM, DIM), G=ti.Matrix.zero(float, DIM, DIM),
                           acc=ti.Vector.zero(float, DIM))
         if ti.static(self.terms.turbulence):
@@ -189,7 +200,7 @@ class _Momentum(_RateTask):
             # the jump between the two sides' linear reconstructions at the midpoint
             # (v_j = v_i - G x_ij on a linear field), so waves see almost no dissipation
             jump -= 0.5 * (s.G + fl.grad_v[j]) @ x_ij
-        s.acc += rt.pair_acceleration(s, x_ij, r2, v_j, jump, rho_j, rt.pressure(rho_j), fl.mass[j], R_j, L_j)
+        s.acc += rt.pair_acceleration(s, x_ij, r2, v_j, jump, rho_j, rt.momentum_pressure(j), fl.mass[j], R_j, L_j)
         if ti.static(rt.terms.hyperviscosity):
             k = physics.laplacian_weight(fl.mass[j], s.rho, rho_j, r2, ti.sqrt(r2), rt.h)
             s.acc += physics.hyperviscosity(rt.nu4, k, fl.laplacian_v[i], fl.laplacian_v[j])

@@ -100,13 +100,13 @@ class Solver:
         self._drift(dt)
         self.fluid_grid.bin_counted(self.fluid.n)
         self.fluid.reorder(self.fluid_grid.order)
-        self.walls.update(self.pairs, frame)
+        self.walls.update(self.pairs, frame, False)
         self.status[status.KGC_FALLBACKS] = 0.0
         self.pair_loop.each(self.fluid.n, self._first_pass, frame)
         ti.loop_config(serialize=self.loops.serial_light)
         for i in range(self.fluid.n):
             self.fluid.rho[i] += dt * self.fluid.drho[i]
-        self.walls.update(self.pairs, frame)
+        self.walls.update(self.pairs, frame, True)
         self.pair_loop.each(self.fluid.n, self._momentum, frame)
         self._kick(dt)
         if ti.static(self.terms.density_correction):

@@ -159,7 +159,12 @@ class CoupledWalls:
             self.tip = ti.field(float, m)
             self.tip.from_numpy(real_array(layout.tip[order]))
         self.rho.fill(self.rho0)
-        self._on_wall = _FluidOnWall(self, fluid)
+        self._on_wall = _FluidOnWall(self, fluid, 0.0)
+        # before the momentum pass a ghost carries the fluid's bulk-viscous pressure too, as
+        # it carries its pressure (zero normal gradient); without it the wall row met the
+        # fluid's zeta drho with none and the released column's ringing was not damped
+        zeta = case.features.bulk_viscosity * self.h * sound_speed
+        self._on_wall_for_momentum = _FluidOnWall(self, fluid, zeta) if zeta > 0 else self._on_wall
 
     # ---------------------------------------------------------------- visibility
     @ti.func
@@ -193,30 +198,31 @@ class CoupledWalls:
 
     # ---------------------------------------------------------------- values, Eq. (29)-(30)
     @ti.func
-    def update(self, pairs: ti.template(), frame):
+    def update(self, pairs: ti.template(), frame, for_momentum: ti.template()):
         """Repulsive particles from the fluid, then ghosts from the fluid and the wet
         repulsive particles behind the same face."""
+        task = self._on_wall_for_momentum if ti.static(for_momentum) else self._on_wall
         ti.loop_config(serialize=self.loops.serial_walls)
         for b in range(self.n):
             if self.kind[b] == REPULSIVE:
-                self._interpolate(pairs, frame, b, False)
+                self._interpolate(pairs, frame, b, False, task)
         if ti.static(self.terms.ghost_layers):
             ti.loop_config(serialize=self.loops.serial_walls)
             for b in range(self.n):
                 if self.kind[b] == GHOST:
-                    self._interpolate(pairs, frame, b, True)
+                    self._interpolate(pairs, frame, b, True, task)
 
     @ti.func
-    def _interpolate(self, pairs: ti.template(), frame, b, ghost: ti.template()):
+    def _interpolate(self, pairs: ti.template(), frame, b, ghost: ti.template(), task: ti.template()):
         xb = self.x[b]
         sums = WallSums(moment=ti.Matrix.zero(float, 3, 3), rhs=ti.Matrix.zero(float, 3, 3),
                         body_force=frame.gravity, low=1e300, high=-1e300)
         if ti.static(self.terms.rotation):
             sums.body_force = rotating_frame_acceleration(xb, ti.Vector.zero(float, DIM),
                                                           ti.Vector(self.centre), frame)
-        pairs.each_fluid(b, xb, self._on_wall, sums)
+        pairs.each_fluid(b, xb, task, sums)
         if ti.static(ghost):
-            pairs.each_virtual(b, xb, self._on_wall, sums, False)
+            pairs.each_virtual(b, xb, task, sums, False)
         else:
             self.wet[b] = sums.moment[0, 0]
         value = ti.Vector([0.0, 0.0, 0.0])
@@ -283,9 +289,10 @@ class _FluidOnWall:
     for a ghost, the wet repulsive particles of the same face."""
     includes_self = True
 
-    def __init__(self, walls: CoupledWalls, fluid):
+    def __init__(self, walls: CoupledWalls, fluid, zeta: float):
         self.walls = walls
         self.fluid_set = fluid
+        self.zeta = zeta   # the bulk viscosity whose pressure zeta drho/dt is carried; 0: none
 
     @ti.func
     def fluid(self, b, j, x_bj, r2, sums: ti.template()):
@@ -293,7 +300,13 @@ class _FluidOnWall:
         if w.faces(b, fl.x[j]):
             rho_j = fl.rho[j]
             wv = kernel_value(ti.sqrt(r2), w.h) * fl.mass[j] / rho_j
-            w.accumulate(sums, wv, -x_bj, w.carried(rho_j, x_bj, sums.body_force), fl.v[j])
+            scalar = w.carried(rho_j, x_bj, sums.body_force)
+            if ti.static(self.zeta > 0):
+                bulk = self.zeta * fl.drho[j]
+                if ti.static(not w.terms.wall_hydrostatic):
+                    bulk /= w.c2   # the density that carries that pressure
+                scalar += bulk
+            w.accumulate(sums, wv, -x_bj, scalar, fl.v[j])
 
     @ti.func
     def virtual(self, b, j, x_bj, r2, sums: ti.template()):
