@@ -42,6 +42,12 @@ def solver_fields(root) -> dict:
     return found
 
 
+# dt <= this h^2 / zeta for the bulk viscosity: zeta dt / h^2 = 0.6 (beta 1.5 at CFL 0.4) held in
+# every bench and registry case and 1.2 in a released column; 1.35 (the surge at CFL 0.9) threw
+# a particle out at 0.19 s, and 2.4 blew the column up (benchmarks.md, seventh round). At the
+# default CFL it never binds: c + max |v| > c
+BULK_STEP_FACTOR = 0.6
+
 class SimulationUnstable(RuntimeError):
     """The state turned non-finite or a particle left the fluid's domain."""
 
@@ -105,6 +111,9 @@ class Simulation:
         nu = self.case.fluid.viscosity + numax
         if nu > 0:
             dt = min(dt, n.viscous_factor * h * h / nu)
+        zeta = self.case.features.bulk_viscosity * h * self.sound_speed
+        if zeta > 0:
+            dt = min(dt, BULK_STEP_FACTOR * h * h / zeta)
         return dt
 
     def _check(self):

@@ -30,8 +30,12 @@ def test_pitch_at_15_degrees_survives_the_first_impact():
     assert res.survived, res.reason
 
 
-def test_time_step_factor_one_survives():
-    case = apply_overrides(surge_case(dx=0.06, t_end=1.5), settings={"numerics.cfl": 1.0, "numerics.force_factor": 1.0})
+@pytest.mark.parametrize("preset, dx, t_end", [("improved", 0.06, 1.5), ("consistent", 0.04, 0.5)])
+def test_time_step_factor_one_survives(preset, dx, t_end):
+    # consistent's bulk viscosity holds the step to 0.6 h^2 / zeta: without that limit its
+    # surge at dx = 0.04 and CFL 0.9 threw a particle out of the tank at 0.19 s (at 1.0, here: 0.16 s)
+    case = apply_overrides(surge_case(dx=dx, t_end=t_end, preset=preset),
+                           settings={"numerics.cfl": 1.0, "numerics.force_factor": 1.0})
     res = survives(case)
     assert res.survived, res.reason
 
