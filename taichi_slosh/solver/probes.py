@@ -7,7 +7,8 @@ returns one value per probe.
   sum_j V_j W(x - x_j) is 1/2; the line is sampled every dx/4 and the crossing interpolated.
 - pressure probe: the Shepard-normalised pressure at the point over fluid and virtual
   particles, so a probe on a wall reads the wall face itself. A point the fluid does not
-  reach (fluid colour below 0.1) reads 0 Pa.
+  reach (fluid colour below 0.1) reads 0 Pa. With a bulk viscosity it reads the normal stress
+  the wall feels, p + zeta drho/dt, as the ghosts carry it.
 """
 
 import numpy as np
@@ -32,6 +33,7 @@ class _Sampler:
         self.n = len(probes)
         self.h = solver.h
         self.rho0, self.c2 = solver.rho0, solver.sound_speed**2
+        self.zeta = case.features.bulk_viscosity * solver.h * solver.sound_speed
         self.point = ti.Vector.field(DIM, float, self.n)
         self.point.from_numpy(real_array([[p.x, p.y] for p in probes]))
 
@@ -41,7 +43,10 @@ class _Sampler:
         wv = kernel_value(ti.sqrt(r2), self.h) * fl.mass[j] / fl.rho[j]
         s.colour += wv
         s.weight += wv
-        s.pressure += wv * physics.gauge_pressure(fl.rho[j], self.rho0, self.c2)
+        p = physics.gauge_pressure(fl.rho[j], self.rho0, self.c2)
+        if ti.static(self.zeta > 0):
+            p += self.zeta * fl.drho[j]
+        s.pressure += wv * p
 
     @ti.func
     def virtual(self, k, b, x_kb, r2, s: ti.template()):
