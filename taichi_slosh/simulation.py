@@ -111,7 +111,7 @@ class Simulation:
         nu = self.case.fluid.viscosity + numax
         if nu > 0:
             dt = min(dt, n.viscous_factor * h * h / nu)
-        zeta = self.case.features.bulk_viscosity * h * self.sound_speed
+        zeta = self.solver.rates.zeta
         if zeta > 0:
             dt = min(dt, BULK_STEP_FACTOR * h * h / zeta)
         return dt

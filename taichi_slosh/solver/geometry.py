@@ -70,6 +70,12 @@ def cfl_sound_speed(case: Case) -> float:
     return math.sqrt(c2)
 
 
+def bulk_viscosity(case: Case, sound_speed: float) -> float:
+    """zeta = beta h c (m^2/s) of features.bulk_viscosity; 0: off."""
+    h = case.numerics.h_factor * case.numerics.dx
+    return case.features.bulk_viscosity * h * sound_speed
+
+
 def peak_tank_motion(case: Case) -> tuple[float, float]:
     """Largest tank velocity and acceleration anywhere in the tank, for Eq. (9)."""
     v = a = 0.0

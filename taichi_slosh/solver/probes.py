@@ -17,7 +17,6 @@ import taichi as ti
 
 from ..probe_kinds import PRESSURE, WAVE_GAUGE
 from ..settings import Case
-from . import terms as physics
 from .kernel import DIM, kernel_value
 from .particles import real_array
 
@@ -32,8 +31,6 @@ class _Sampler:
         self.solver = solver
         self.n = len(probes)
         self.h = solver.h
-        self.rho0, self.c2 = solver.rho0, solver.sound_speed**2
-        self.zeta = case.features.bulk_viscosity * solver.h * solver.sound_speed
         self.point = ti.Vector.field(DIM, float, self.n)
         self.point.from_numpy(real_array([[p.x, p.y] for p in probes]))
 
@@ -43,10 +40,7 @@ class _Sampler:
         wv = kernel_value(ti.sqrt(r2), self.h) * fl.mass[j] / fl.rho[j]
         s.colour += wv
         s.weight += wv
-        p = physics.gauge_pressure(fl.rho[j], self.rho0, self.c2)
-        if ti.static(self.zeta > 0):
-            p += self.zeta * fl.drho[j]
-        s.pressure += wv * p
+        s.pressure += wv * self.solver.rates.momentum_pressure(j)
 
     @ti.func
     def virtual(self, k, b, x_kb, r2, s: ti.template()):

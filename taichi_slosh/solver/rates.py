@@ -4,6 +4,7 @@ import taichi as ti
 
 from . import terms as physics
 from .frame import rotating_frame_acceleration
+from .geometry import bulk_viscosity
 from .kernel import DIM, kernel_gradient
 
 ContinuityState = ti.types.struct(
@@ -32,7 +33,7 @@ class Rates:
         self.av_alpha = f.artificial_viscosity
         self.riemann_eta = f.riemann_limiter
         self.nu4 = f.hyperviscosity * self.h**3 * sound_speed
-        self.zeta = f.bulk_viscosity * self.h * sound_speed
+        self.zeta = bulk_viscosity(case, sound_speed)
         self.centre = tuple(float(v) for v in case.motion.centre)
         self.continuity = _Continuity(self)
         self.momentum = _Momentum(self)

@@ -23,7 +23,7 @@ import taichi as ti
 from ..settings import Case, wall_rows
 from . import terms as physics
 from .frame import rotating_frame_acceleration
-from .geometry import spacing
+from .geometry import bulk_viscosity, spacing
 from .kernel import DIM, kernel_value
 from .particles import real_array
 
@@ -163,7 +163,7 @@ class CoupledWalls:
         # before the momentum pass a ghost carries the fluid's bulk-viscous pressure too, as
         # it carries its pressure (zero normal gradient); without it the wall row met the
         # fluid's zeta drho with none and the released column's ringing was not damped
-        zeta = case.features.bulk_viscosity * self.h * sound_speed
+        zeta = bulk_viscosity(case, sound_speed)
         self._on_wall_for_momentum = _FluidOnWall(self, fluid, zeta) if zeta > 0 else self._on_wall
 
     # ---------------------------------------------------------------- visibility
