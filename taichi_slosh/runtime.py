@@ -24,8 +24,11 @@ def init_taichi(precision: str = "f64", arch: str = "cpu") -> None:
     if _config["current"] is not None:
         warnings.warn(f"re-initialising Taichi for {config}; earlier Simulations are invalid")
         ti.reset()
+    # cfg_optimization: Taichi's store forwarding over a whole offloaded task grows faster than
+    # the task, and the step is one task (solver/loops.py, PhasedLoop): with it, the step took
+    # 30 s to compile cold, against 8-11 s without, at the same speed (LLVM forwards as much)
     ti.init(arch=getattr(ti, arch), default_fp=ti.f64 if precision == "f64" else ti.f32,
-            offline_cache=True, log_level=ti.WARN)
+            offline_cache=True, log_level=ti.WARN, cfg_optimization=False)
     _memoise_front_end()
     _config["current"] = config
 

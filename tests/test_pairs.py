@@ -71,40 +71,61 @@ def test_a_baffle_side_is_seen_only_through_the_face_below_its_top():
     assert out[under][0] == 1
 
 
-@ti.kernel
-def _visit(loop: ti.template(), n: ti.i32, visits: ti.template()):
-    loop.each(n, _count_visit, visits)
+@ti.data_oriented
+class _Visits:
+    """Three phases over n items; each phase reads what the one before wrote, at other items."""
+
+    def __init__(self, n, loop_of):
+        from taichi_slosh.solver.loops import LIGHT_BLOCK, Phase
+        self.n = n
+        self.first, self.second, self.third = (ti.field(ti.i32, max(n, 1)) for _ in range(3))
+        self.phases = (Phase(self._first, n), Phase(self._second, n, LIGHT_BLOCK), Phase(self._third, 1, serial=True))
+        self.loop = loop_of(len(self.phases))
+
+    @ti.func
+    def _first(self, i, arg):
+        ti.atomic_add(self.first[i], 1)
+
+    @ti.func
+    def _second(self, i, arg):
+        self.second[i] = self.first[self.n - 1 - i] + arg   # another worker's item of the phase before
+
+    @ti.func
+    def _third(self, _, arg):
+        total = 0
+        for i in range(self.n):
+            total += self.second[i]
+        self.third[0] = total
+
+    @ti.kernel
+    def run(self, arg: ti.i32):
+        self.loop.run(self.phases, arg)
 
 
-@ti.func
-def _count_visit(i, visits: ti.template()):
-    ti.atomic_add(visits[i], 1)
-
-
-def test_the_balanced_loop_visits_every_particle_once():
-    from taichi_slosh.solver.loops import BLOCK, BalancedLoop
-    visits = ti.field(ti.i32, 4000)
+def test_the_phased_loop_runs_every_item_once_and_the_phases_in_order():
+    from taichi_slosh.solver.loops import BLOCK, LIGHT_BLOCK, PhasedLoop
     for threads in (2, 3):
-        loop = BalancedLoop(cpu=True, threads=threads)
-        for n in (0, 1, BLOCK - 1, BLOCK, BLOCK + 1, 511, 513, 1000, 3001):
-            visits.fill(0)
-            _visit(loop, n, visits)
-            counts = visits.to_numpy()
-            assert (counts[:n] == 1).all(), (threads, n)
-            assert (counts[n:] == 0).all(), (threads, n)
+        for n in (0, 1, BLOCK + 1, LIGHT_BLOCK * 11 + 1):
+            visits = _Visits(n, lambda phases: PhasedLoop(cpu=True, threads=threads, phases=phases))
+            assert visits.loop.workers == threads
+            for run in range(3):   # the counters start again at every launch
+                visits.run(1)
+                assert (visits.first.to_numpy()[:n] == run + 1).all(), (threads, n)
+                assert (visits.second.to_numpy()[:n] == run + 2).all(), (threads, n)
+                assert visits.third[0] == n * (run + 2), (threads, n)
 
 
-def test_the_step_gives_the_same_bits_with_a_plain_loop(monkeypatch):
+def test_the_step_gives_the_same_bits_with_plain_loops(monkeypatch):
     import taichi_slosh.solver.step as step
-    from taichi_slosh.solver.loops import BalancedLoop
+    from taichi_slosh.solver.loops import PhasedLoop
 
-    def state(balanced):
+    def state(phased):
         # two workers even on one core: they then run one after the other
-        monkeypatch.setattr(step, "BalancedLoop", lambda cpu, threads: BalancedLoop(balanced, 2))
+        monkeypatch.setattr(step, "PhasedLoop", lambda cpu, threads, phases: PhasedLoop(phased, 2, phases))
         sim = ts.Simulation(surge_case(dx=0.04, t_end=0.1, preset="consistent"))
-        assert sim.solver.pair_loop.workers == (2 if balanced else 0)
+        assert sim.solver.loop.workers == (2 if phased else 0)
         sim.run()
-        return sim.solver.fluid.x.to_numpy(), sim.solver.fluid.v.to_numpy()
+        return sim.solver.fluid.x.to_numpy(), sim.solver.fluid.v.to_numpy(), sim.solver.fluid.rho.to_numpy()
 
-    (x, v), (x_plain, v_plain) = state(True), state(False)
-    assert np.array_equal(x, x_plain) and np.array_equal(v, v_plain)
+    for phased, plain in zip(state(True), state(False)):
+        assert np.array_equal(phased, plain)

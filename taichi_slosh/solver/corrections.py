@@ -167,14 +167,18 @@ class ShepardFilter:
         self._add(s, self.walls.mass[b], self.walls.rho[b], r2)
 
     @ti.func
-    def apply(self, pairs: ti.template(), run: ti.i32):
+    def filtered(self, i, pairs: ti.template()):
+        """Particle i's filtered density, into rho_s (the step copies it over rho after every
+        particle's is computed)."""
+        fl = self.fluid_set
+        s = ShepardSums(mass=0.0, volume=0.0)
+        pairs.each(i, fl.x[i], self, s)
+        fl.rho_s[i] = s.mass / s.volume
+
+    @ti.func
+    def apply(self, pairs: ti.template()):
         fl = self.fluid_set
         for i in range(fl.n):
-            if not run:
-                continue
-            s = ShepardSums(mass=0.0, volume=0.0)
-            pairs.each(i, fl.x[i], self, s)
-            fl.rho_s[i] = s.mass / s.volume
+            self.filtered(i, pairs)
         for i in range(fl.n):
-            if run:
-                fl.rho[i] = fl.rho_s[i]
+            fl.rho[i] = fl.rho_s[i]

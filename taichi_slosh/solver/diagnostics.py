@@ -97,7 +97,7 @@ class Diagnostics:
     @ti.kernel
     def apply_shepard(self):
         """The Shepard filter alone, on the current state."""
-        self.solver.shepard.apply(self.solver.pairs, 1)
+        self.solver.shepard.apply(self.solver.pairs)
 
     @ti.kernel
     def kinetic_energy(self) -> float:

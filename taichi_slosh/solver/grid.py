@@ -58,19 +58,15 @@ class CellGrid:
         ti.atomic_add(self.count[k], 1)
 
     @ti.func
-    def bin_counted(self, n: ti.i32):
+    def bin_counted(self, n):
         """Fill `order` (order[slot] is the particle that goes to `slot`) from the counts of
-        `count_in`, and leave `count` zero again."""
-        ti.loop_config(serialize=True)
-        for k in range(self.cells + 1):
-            if k == 0:
-                self.start[0] = 0
-            else:
-                self.start[k] = self.start[k - 1] + self.count[k - 1]
-        # serial scatter: particles keep their relative order within a cell, so runs are
-        # bit-reproducible (a parallel scatter orders them by thread timing); filling each
-        # cell from its end, in reverse, counts `count` back down to zero
-        ti.loop_config(serialize=True)
+        `count_in`, and leave `count` zero again. Serial (the step runs it on one worker):
+        particles keep their relative order within a cell, so runs are bit-reproducible (a
+        parallel scatter orders them by thread timing)."""
+        self.start[0] = 0
+        for k in range(1, self.cells + 1):
+            self.start[k] = self.start[k - 1] + self.count[k - 1]
+        # filling each cell from its end, in reverse, counts `count` back down to zero
         for r in range(n):
             i = n - 1 - r
             k = self.cell_of[i]

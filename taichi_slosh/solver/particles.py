@@ -93,9 +93,9 @@ class TermSet:
 class FluidParticles:
     """Moving particles, reordered by cell every step. `pid` follows each particle."""
 
-    def __init__(self, position, mass, density, terms: TermSet, loops):
+    def __init__(self, position, mass, density, terms: TermSet):
         n = len(position)
-        self.terms, self.loops = terms, loops
+        self.terms = terms
         self.n = n
         self.x = ti.Vector.field(DIM, float, n)
         self.v = ti.Vector.field(DIM, float, n)
@@ -144,15 +144,13 @@ class FluidParticles:
         self.pid_s[i] = self.pid[i]
 
     @ti.func
-    def reorder(self, order: ti.template()):
+    def reorder(self, k, order: ti.template()):
         """Move the staged particle order[k] to slot k."""
-        ti.loop_config(serialize=self.loops.serial_light)
-        for k in range(self.n):
-            i = order[k]
-            self.x[k] = self.x_s[i]
-            self.v[k] = self.v_s[i]
-            self.rho[k] = self.rho_s[i]
-            self.mass[k] = self.mass_s[i]
-            self.pid[k] = self.pid_s[i]
-            if ti.static(self.terms.density_gradient):
-                self.grad_rho_previous[k] = self.grad_rho[i]
+        i = order[k]
+        self.x[k] = self.x_s[i]
+        self.v[k] = self.v_s[i]
+        self.rho[k] = self.rho_s[i]
+        self.mass[k] = self.mass_s[i]
+        self.pid[k] = self.pid_s[i]
+        if ti.static(self.terms.density_gradient):
+            self.grad_rho_previous[k] = self.grad_rho[i]

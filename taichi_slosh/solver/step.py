@@ -20,11 +20,11 @@ import taichi as ti
 from ..settings import Case
 from . import status
 from .corrections import GradientCorrection, GradientSums, ShepardFilter
-from .frame import make_frame
+from .frame import Frame, make_frame
 from .geometry import FluidLayout
 from .grid import CellGrid
 from .kernel import DIM
-from .loops import BalancedLoop, LoopPlan
+from .loops import LIGHT_BLOCK, Phase, PhasedLoop
 from .pairs import Neighbours
 from .particles import FluidParticles, TermSet
 from .rates import ContinuityState, Rates
@@ -32,6 +32,7 @@ from .walls import CoupledWalls, place_walls
 
 STATUS_BLOCK = 64   # particles per reduction block of the step's maxima
 
+StepArgs = ti.types.struct(dt=float, frame=Frame, shepard=ti.i32)
 FirstPassState = ti.types.struct(gradient=GradientSums, continuity=ContinuityState)
 
 
@@ -55,6 +56,18 @@ class _GradientsAndContinuity:
 
 
 @ti.data_oriented
+class _WallValues:
+    """The phase that updates one kind of virtual particle (walls.update)."""
+
+    def __init__(self, walls, pairs, ghost: bool, for_momentum: bool):
+        self.walls, self.pairs, self.ghost, self.for_momentum = walls, pairs, ghost, for_momentum
+
+    @ti.func
+    def body(self, b, args):
+        self.walls.update(b, self.pairs, args.frame, self.ghost, self.for_momentum)
+
+
+@ti.data_oriented
 class Solver:
     def __init__(self, case: Case, fluid: FluidLayout, sound_speed: float):
         self.case = case
@@ -70,56 +83,89 @@ class Solver:
         self.status = ti.field(float, status.SLOTS)
 
         layout = place_walls(case)
-        config = ti.lang.impl.current_cfg()
-        self.loops = LoopPlan.for_sizes(len(fluid.position), len(layout.position), config.arch == ti.cpu)
-        self.pair_loop = BalancedLoop(config.arch == ti.cpu, config.cpu_max_num_threads)
         pad = (layout.depth.max() if len(layout.depth) else 0.0) + self.support
         lower, upper = (-pad, -pad), (self.tank[0] + pad, self.tank[1] + pad)
         self.fluid_grid = CellGrid(lower, upper, self.support, len(fluid.position))
         self.wall_grid = CellGrid(lower, upper, self.support, len(layout.position))
         c2 = sound_speed**2
         rho = self.rho0 * (1.0 + case.fluid.gravity * (fluid.surface - fluid.position[:, 1]) / c2)
-        self.fluid = FluidParticles(fluid.position, fluid.mass, rho, self.terms, self.loops)
+        self.fluid = FluidParticles(fluid.position, fluid.mass, rho, self.terms)
         self.walls = CoupledWalls(case, layout, self.wall_grid.bin_static(layout.position), self.fluid,
-                                  self.terms, self.loops, sound_speed, tuple(float(v) for v in case.motion.centre))
+                                  self.terms, sound_speed, tuple(float(v) for v in case.motion.centre))
         self.pairs = Neighbours(self.fluid, self.fluid_grid, self.walls, self.wall_grid, self.support, n.dx)
         self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.status)
         self.shepard = ShepardFilter(case, self.fluid, self.walls)
         self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, sound_speed)
         self.first_pass = _GradientsAndContinuity(self.corrections, self.rates.continuity)
+        self.phases = self._phases()
+        config = ti.lang.impl.current_cfg()
+        self.loop = PhasedLoop(config.arch == ti.cpu, config.cpu_max_num_threads, len(self.phases))
+
+    def _phases(self) -> tuple:
+        """The step of the module docstring as loops, in order (loops.PhasedLoop)."""
+        n = self.fluid.n
+        phases = [Phase(self._drift, n, LIGHT_BLOCK), Phase(self._sort, 1, serial=True),
+                  Phase(self._reorder, n, LIGHT_BLOCK)]
+        phases += self._wall_values(for_momentum=False)
+        phases += [Phase(self._first_pass, n), Phase(self._density_update, n, LIGHT_BLOCK)]
+        phases += self._wall_values(for_momentum=True)
+        phases += [Phase(self._momentum, n), Phase(self._kick, n, LIGHT_BLOCK),
+                   Phase(self._kick_maxima, (n + STATUS_BLOCK - 1) // STATUS_BLOCK, LIGHT_BLOCK // STATUS_BLOCK)]
+        if self.terms.density_correction:
+            phases += [Phase(self._shepard_density, n), Phase(self._shepard_copy, n, LIGHT_BLOCK)]
+        return tuple(phases)
+
+    def _wall_values(self, for_momentum: bool) -> list:
+        """Repulsive particles from the fluid, then ghosts (which read the wet repulsive ones)."""
+        kinds = (False, True) if self.terms.ghost_layers else (False,)
+        return [Phase(_WallValues(self.walls, self.pairs, ghost, for_momentum).body, self.walls.n) for ghost in kinds]
 
     @ti.kernel
     def advance(self, dt: float, gx: float, gy: float, angular_velocity: float, angular_acceleration: float,
                 shepard: ti.i32, report: ti.types.ndarray(dtype=ti.f64, ndim=1)):
-        """The whole step of the module docstring in one kernel: each phase's loop is a
-        top-level loop, so they run in order (launch overhead once). (gx, gy, ...) is the
+        """The whole step of the module docstring in one kernel, its loops the phases of one
+        `PhasedLoop` (launch overhead once, and on the CPU one wake of the threads). (gx, gy, ...) is the
         tank frame at the step's end (frame.frame_at). The status vector goes into the numpy
         array `report`: a second launch to read it cost 0.2 ms a step, and a returned vector
         75 us more than this."""
-        frame = make_frame(gx, gy, angular_velocity, angular_acceleration)
-        self._drift(dt)
-        self.fluid_grid.bin_counted(self.fluid.n)
-        self.fluid.reorder(self.fluid_grid.order)
-        self.walls.update(self.pairs, frame, False)
-        self.status[status.KGC_FALLBACKS] = 0.0
-        self.pair_loop.each(self.fluid.n, self._first_pass, frame)
-        ti.loop_config(serialize=self.loops.serial_light)
-        for i in range(self.fluid.n):
-            self.fluid.rho[i] += dt * self.fluid.drho[i]
-        self.walls.update(self.pairs, frame, True)
-        self.pair_loop.each(self.fluid.n, self._momentum, frame)
-        self._kick(dt)
-        if ti.static(self.terms.density_correction):
-            self.shepard.apply(self.pairs, shepard)
+        args = StepArgs(dt=dt, frame=make_frame(gx, gy, angular_velocity, angular_acceleration), shepard=shepard)
+        for k in ti.static((status.MAX_SPEED, status.MAX_ACCELERATION, status.MAX_EDDY_VISCOSITY,
+                            status.KGC_FALLBACKS)):
+            self.status[k] = 0.0
+        self.loop.run(self.phases, args)
         for k in ti.static(range(status.SLOTS)):
             report[k] = ti.cast(self.status[k], ti.f64)
 
+    # ---------------------------------------------------------------- the phases, per item
     @ti.func
-    def _first_pass(self, i, frame):
+    def _sort(self, _, args):
+        self.fluid_grid.bin_counted(self.fluid.n)
+
+    @ti.func
+    def _reorder(self, k, args):
+        self.fluid.reorder(k, self.fluid_grid.order)
+
+    @ti.func
+    def _density_update(self, i, args):
+        self.fluid.rho[i] += args.dt * self.fluid.drho[i]
+
+    @ti.func
+    def _shepard_density(self, i, args):
+        if args.shepard:
+            self.shepard.filtered(i, self.pairs)
+
+    @ti.func
+    def _shepard_copy(self, i, args):
+        if args.shepard:
+            self.fluid.rho[i] = self.fluid.rho_s[i]
+
+    @ti.func
+    def _first_pass(self, i, args):
         """The step's first pass over the fluid, for particle i. With the gradient pass, one
         walk for L_i, grad rho, grad v and drho_i: the density diffusion's linear part uses the
         previous step's grad rho (this walk is what computes the neighbours' new ones), which
         removes the hydrostatic and linear jump, and one step's lag changes it by O(dt)."""
+        frame = args.frame
         if ti.static(self.terms.gradients):
             s = FirstPassState(gradient=self.corrections.begin(i), continuity=self.rates.continuity_begin(i, frame))
             self.pairs.each_recording(i, self.first_pass, s)
@@ -129,8 +175,8 @@ class Solver:
             self.rates.density_rate(i, self.pairs, frame)
 
     @ti.func
-    def _momentum(self, i, frame):
-        self.rates.acceleration(i, self.pairs, frame)
+    def _momentum(self, i, args):
+        self.rates.acceleration(i, self.pairs, args.frame)
 
     @ti.func
     def flag(self, code, i):
@@ -139,50 +185,47 @@ class Solver:
             self.status[status.ERROR_PARTICLE] = float(i)
 
     @ti.func
-    def _drift(self, dt: float):
+    def _drift(self, i, args):
         L, H = ti.static(self.tank)
         e = ti.static(0.5 * self.dx)  # the repulsive row: no fluid particle gets behind it
-        ti.loop_config(serialize=self.loops.serial_light)
-        for i in range(self.fluid.n):
-            v = self.fluid.v[i] + 0.5 * dt * self.fluid.acc[i]
-            old = self.fluid.x[i]
-            new = old + dt * v
-            self.fluid.stage(i, new, v)
-            self.fluid_grid.count_in(i, new)
-            if not (-e <= new[0] <= L + e and -e <= new[1] <= H + e):
-                self.flag(status.LEFT_TANK, i)
-            if ti.static(self.terms.baffles):
-                for k in ti.static(range(len(self.baffle_spans))):
-                    left, right, top = ti.static(self.baffle_spans[k])
-                    if new[1] < top:
-                        inside = left < new[0] < right
-                        swapped = (old[0] <= left and new[0] >= right) or (old[0] >= right and new[0] <= left)
-                        if inside or swapped:
-                            self.flag(status.CROSSED_BAFFLE, i)
+        dt = args.dt
+        v = self.fluid.v[i] + 0.5 * dt * self.fluid.acc[i]
+        old = self.fluid.x[i]
+        new = old + dt * v
+        self.fluid.stage(i, new, v)
+        self.fluid_grid.count_in(i, new)
+        if not (-e <= new[0] <= L + e and -e <= new[1] <= H + e):
+            self.flag(status.LEFT_TANK, i)
+        if ti.static(self.terms.baffles):
+            for k in ti.static(range(len(self.baffle_spans))):
+                left, right, top = ti.static(self.baffle_spans[k])
+                if new[1] < top:
+                    inside = left < new[0] < right
+                    swapped = (old[0] <= left and new[0] >= right) or (old[0] >= right and new[0] <= left)
+                    if inside or swapped:
+                        self.flag(status.CROSSED_BAFFLE, i)
 
     @ti.func
-    def _kick(self, dt: float):
+    def _kick(self, i, args):
         fl = self.fluid
-        for k in ti.static((status.MAX_SPEED, status.MAX_ACCELERATION, status.MAX_EDDY_VISCOSITY)):
-            self.status[k] = 0.0
-        ti.loop_config(serialize=self.loops.serial_light)
-        for i in range(fl.n):
-            fl.v[i] += 0.5 * dt * fl.acc[i]
-            v, rho = fl.v[i], fl.rho[i]
-            if not (ti.abs(v.sum() + rho) < 1e30):  # NaN compares false
-                self.flag(status.NON_FINITE, i)
-            fl.v_s[i] = ti.Vector([v.norm_sqr(), fl.acc[i].norm_sqr()])   # reorder scratch, free here
-        # the maxima per block, then one atomic per block: an atomic_max per particle on the
-        # same slot serialised the loop (1.3 ms of a 14 ms step at 20k particles)
-        ti.loop_config(serialize=self.loops.serial_light)
-        for block in range((fl.n + STATUS_BLOCK - 1) // STATUS_BLOCK):
-            top = ti.Vector.zero(float, DIM)
-            nu_t = 0.0
-            for i in range(block * STATUS_BLOCK, ti.min(fl.n, (block + 1) * STATUS_BLOCK)):
-                top = ti.max(top, fl.v_s[i])
-                if ti.static(self.terms.turbulence):
-                    nu_t = ti.max(nu_t, fl.nu_t[i])
-            ti.atomic_max(self.status[status.MAX_SPEED], ti.sqrt(top[0]))
-            ti.atomic_max(self.status[status.MAX_ACCELERATION], ti.sqrt(top[1]))
+        fl.v[i] += 0.5 * args.dt * fl.acc[i]
+        v, rho = fl.v[i], fl.rho[i]
+        if not (ti.abs(v.sum() + rho) < 1e30):  # NaN compares false
+            self.flag(status.NON_FINITE, i)
+        fl.v_s[i] = ti.Vector([v.norm_sqr(), fl.acc[i].norm_sqr()])   # reorder scratch, free here
+
+    @ti.func
+    def _kick_maxima(self, block, args):
+        """The maxima of a block of particles, then one atomic per block: an atomic_max per
+        particle on the same slot serialised the loop (1.3 ms of a 14 ms step at 20k particles)."""
+        fl = self.fluid
+        top = ti.Vector.zero(float, DIM)
+        nu_t = 0.0
+        for i in range(block * STATUS_BLOCK, ti.min(fl.n, (block + 1) * STATUS_BLOCK)):
+            top = ti.max(top, fl.v_s[i])
             if ti.static(self.terms.turbulence):
-                ti.atomic_max(self.status[status.MAX_EDDY_VISCOSITY], nu_t)
+                nu_t = ti.max(nu_t, fl.nu_t[i])
+        ti.atomic_max(self.status[status.MAX_SPEED], ti.sqrt(top[0]))
+        ti.atomic_max(self.status[status.MAX_ACCELERATION], ti.sqrt(top[1]))
+        if ti.static(self.terms.turbulence):
+            ti.atomic_max(self.status[status.MAX_EDDY_VISCOSITY], nu_t)

@@ -127,11 +127,11 @@ WallSums = ti.types.struct(
 class CoupledWalls:
     """Repulsive and ghost particles, fixed in the tank frame, laid out by cell once."""
 
-    def __init__(self, case: Case, layout: WallLayout, order: np.ndarray, fluid, terms, loops,
+    def __init__(self, case: Case, layout: WallLayout, order: np.ndarray, fluid, terms,
                  sound_speed: float, centre):
         m = len(layout.position)
         self.n = m
-        self.terms, self.loops = terms, loops
+        self.terms = terms
         self.dx = case.numerics.dx
         self.h = case.numerics.h_factor * case.numerics.dx
         self.rho0 = case.fluid.density
@@ -198,19 +198,13 @@ class CoupledWalls:
 
     # ---------------------------------------------------------------- values, Eq. (29)-(30)
     @ti.func
-    def update(self, pairs: ti.template(), frame, for_momentum: ti.template()):
-        """Repulsive particles from the fluid, then ghosts from the fluid and the wet
-        repulsive particles behind the same face."""
+    def update(self, b, pairs: ti.template(), frame, ghost: ti.template(), for_momentum: ti.template()):
+        """Virtual particle b's values if it is a repulsive particle (ghost=False), or a ghost
+        (ghost=True): the step updates every repulsive particle from the fluid first, then the
+        ghosts from the fluid and the wet repulsive particles behind the same face."""
         task = self._on_wall_for_momentum if ti.static(for_momentum) else self._on_wall
-        ti.loop_config(serialize=self.loops.serial_walls)
-        for b in range(self.n):
-            if self.kind[b] == REPULSIVE:
-                self._interpolate(pairs, frame, b, False, task)
-        if ti.static(self.terms.ghost_layers):
-            ti.loop_config(serialize=self.loops.serial_walls)
-            for b in range(self.n):
-                if self.kind[b] == GHOST:
-                    self._interpolate(pairs, frame, b, True, task)
+        if self.kind[b] == (GHOST if ti.static(ghost) else REPULSIVE):
+            self._interpolate(pairs, frame, b, ghost, task)
 
     @ti.func
     def _interpolate(self, pairs: ti.template(), frame, b, ghost: ti.template(), task: ti.template()):
