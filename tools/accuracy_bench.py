@@ -30,7 +30,9 @@ Problems:
 
 Every row also carries the end state's density consistency (p99 of |sum_j m_j W_ij / rho_i
 - 1| over complete supports), the drift of the centre-of-mass height (the last forcing
-period's mean, or the last second's, less the start, in dx) and of the total energy
+period's mean, or the last second's, less the start, in dx; and the same less the waves' own
+raise of it, mean(eta^2) / 2h for a single-valued surface eta(x) read from the top particle of
+each column, the net drift) and of the total energy
 (kinetic, potential and elastic, over m g H); free_mode rows the share of the initial wave
 energy rho g a^2 L / 4 left at the end and the largest kinetic energy over it.
 
@@ -202,7 +204,7 @@ class Trace:
 
     def __init__(self, every=5):
         self.every, self.count = every, 0
-        self.t, self.energy, self.kinetic, self.height = [], [], [], []
+        self.t, self.energy, self.kinetic, self.height, self.wave_raise = [], [], [], [], []
 
     def __call__(self, sim, event):
         if event != "probe":
@@ -213,7 +215,23 @@ class Trace:
             self.energy.append(e["total"])
             self.kinetic.append(e["kinetic"])
             self.height.append(float(sim.centre_of_mass()[1]))
+            self.wave_raise.append(wave_raise(sim))
         self.count += 1
+
+
+def wave_raise(sim):
+    """How much the waves alone raise the centre of mass: with a single-valued surface
+    h + eta(x) and its volume kept (mean eta = 0), y_c = h / 2 + mean(eta^2) / 2h. eta is read
+    from the highest particle of each dx-wide column, half a spacing above its centre (exact on
+    the still lattice), less its mean."""
+    case, dx = sim.case, sim.case.numerics.dx
+    x = sim.solver.fluid.x.to_numpy()
+    column = np.clip((x[:, 0] / dx).astype(int), 0, int(case.tank.length / dx) - 1)
+    top = np.full(column.max() + 1, -np.inf)
+    np.maximum.at(top, column, x[:, 1])
+    eta = top[np.isfinite(top)] + 0.5 * dx
+    eta -= eta.mean()
+    return float(np.mean(eta**2) / (2 * case.fluid_blocks[0].height))
 
 
 def wave_energy_kept(t, eta, case, periods=1):
@@ -235,13 +253,14 @@ def wave_energy_kept(t, eta, case, periods=1):
 def state_metrics(sim, trace, problem):
     """The drifts every row carries (see the module docstring)."""
     case = sim.case
-    t, height = np.array(trace.t), np.array(trace.height)
+    t, height, raised = np.array(trace.t), np.array(trace.height), np.array(trace.wave_raise)
     window = case.motion.surge.period if case.motion.surge else (
         case.motion.pitch.period if case.motion.pitch else 1.0)
     late = t >= t[-1] - window
     m = sim.masses()
     out = {"consistency_p99": sim.density_consistency()["p99"],
            "centre_drift_dx": float((height[late].mean() - height[0]) / case.numerics.dx),
+           "centre_drift_net_dx": float(((height - raised)[late].mean() - (height - raised)[0]) / case.numerics.dx),
            "energy_drift": float((trace.energy[-1] - trace.energy[0]) / (m.sum() * G * case.tank.height))}
     if problem in ("free_mode", "free_mode_long"):
         # the wave's energy is what the run holds above the same tank's still run: the
