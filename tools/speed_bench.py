@@ -174,7 +174,7 @@ def main(argv=None):
         row = {"particles": sim.solver.fluid.n, "virtual": sim.solver.walls.n, "particle_steps_per_s": r,
                "ns_per_particle_step": 1e9 / r, "cpu_per_wall": busy,
                "steps_per_simulated_s": steps_per_second(sim), "field_bytes_per_particle": field_bytes(sim),
-               "serial_loops": [k for k, v in vars(sim.solver.loops).items() if v]}
+               "phase_workers": sim.solver.loop.workers}
         result["scaling"].append(row)
         print(f"N = {row['particles']:7d}: {r:.3g} particle-steps/s ({DEFAULT_PRESET}, surge), "
               f"{row['ns_per_particle_step']:.0f} ns each, CPU/wall {row['cpu_per_wall']:.2f}, "
