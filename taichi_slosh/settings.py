@@ -508,7 +508,7 @@ def _override_motion(motion: Motion, key: str, value) -> Motion:
 # ---------------------------------------------------------------------------------------
 # Validation
 
-BYTES_PER_PARTICLE = 400  # generous: fields, sorted copies and the wall layers
+BYTES_PER_PARTICLE = 1200  # fields and sorted copies (175 B), the pair list and its gradients (768 B), walls
 # physical bounds that keep every derived number (particle counts, c^2, rho c^2) finite
 MAX_SIZE = 1.0e4          # m, tank length and height
 MIN_DX = 1.0e-6           # m

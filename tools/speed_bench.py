@@ -64,10 +64,10 @@ def steps_per_second(sim) -> float:
 
 
 def field_bytes(sim):
-    """Bytes held in Taichi fields by the particles (fluid, walls), per particle."""
+    """Bytes held in Taichi fields by the particles (fluid, walls) and the pair list, per particle."""
     import taichi as ti
     total = 0
-    for owner in (sim.solver.fluid, sim.solver.walls):
+    for owner in (sim.solver.fluid, sim.solver.walls, sim.solver.pairs):
         for value in vars(owner).values():
             if isinstance(value, (ti.Field, ti.MatrixField)):
                 n = int(np.prod(value.shape))

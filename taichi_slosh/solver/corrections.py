@@ -37,26 +37,29 @@ class GradientCorrection:
         self.isotropic_coefficient = f.isotropic_coefficient
 
     @ti.func
-    def _add(self, s: ti.template(), V, x_ij, r, gw, v_j, rho_j):
-        """One pair's share of the sums; gw = grad_i W_ij at distance r."""
+    def _add(self, s: ti.template(), V, x_ij, r2, gw, v_j, rho_j):
+        """One pair's share of the sums; gw = grad_i W_ij at distance sqrt(r2)."""
         s.M += V * gw.outer_product(-x_ij)
         if ti.static(self.terms.velocity_gradient):
             s.G += V * (v_j - s.v).outer_product(gw)
         if ti.static(self.terms.density_gradient):
             s.D += V * (rho_j - s.rho) * gw
         if ti.static(self.terms.kgc):
-            s.support += V * kernel_value(r, self.h)
+            s.support += V * kernel_value(ti.sqrt(r2), self.h)
 
     @ti.func
     def fluid(self, i, j, x_ij, r2, s: ti.template()):
+        self.fluid_gradient(i, j, x_ij, r2, kernel_gradient(x_ij, ti.sqrt(r2), self.h), s)
+
+    @ti.func
+    def fluid_gradient(self, i, j, x_ij, r2, gw, s: ti.template()):
+        """`fluid` with grad W given (the step's pair list computes it once per pair)."""
         fl = self.fluid_set
-        r = ti.sqrt(r2)
-        gw = kernel_gradient(x_ij, r, self.h)
         V = fl.volume(j)
-        self._add(s, V, x_ij, r, gw, fl.v[j], fl.rho[j])
+        self._add(s, V, x_ij, r2, gw, fl.v[j], fl.rho[j])
         if ti.static(self.terms.hyperviscosity):
             # the fluid alone: walls and surface are free boundaries of the noise filter
-            k = physics.laplacian_weight(fl.mass[j], s.rho, fl.rho[j], r2, r, self.h)
+            k = physics.laplacian_weight(fl.mass[j], s.rho, fl.rho[j], r2, ti.sqrt(r2), self.h)
             s.laplacian_v += k * (s.v - fl.v[j])
             s.laplacian_x += k * x_ij
             s.fluid_M += V * gw.outer_product(-x_ij)
@@ -64,9 +67,11 @@ class GradientCorrection:
 
     @ti.func
     def virtual(self, i, b, x_ib, r2, s: ti.template()):
-        r = ti.sqrt(r2)
-        self._add(s, self.walls.volume(b), x_ib, r, kernel_gradient(x_ib, r, self.h), self.walls.v[b],
-                  self.walls.rho[b])
+        self.virtual_gradient(i, b, x_ib, r2, kernel_gradient(x_ib, ti.sqrt(r2), self.h), s)
+
+    @ti.func
+    def virtual_gradient(self, i, b, x_ib, r2, gw, s: ti.template()):
+        self._add(s, self.walls.volume(b), x_ib, r2, gw, self.walls.v[b], self.walls.rho[b])
 
     @ti.func
     def blended_inverse(self, M):

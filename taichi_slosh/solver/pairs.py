@@ -10,18 +10,23 @@ passed to `Neighbours.each`:
 
 `state` is the caller's local struct (the centre's values and the sums), passed by
 reference; Taichi inlines the task, so the indirection costs nothing. x_ij = x - x_j and
-r2 = |x_ij|^2 < (2h)^2.
+r2 = |x_ij|^2 < (2h)^2. A task that needs grad_i W_ij defines `fluid_gradient(i, j, x_ij,
+r2, grad_w, state)` and `virtual_gradient(...)` instead, and is handed it.
 
 The step's own passes over the fluid (gradients, continuity, momentum) go through
 `each_listed`: the pairs of the walk, recorded by the step's first pass (`each_recording`),
 so the later passes skip the cell lookups and the candidates outside the support (about half of
 the 5 x 5 cells around a particle). The list keeps the walk's order, so the sums are the
-walk's to round-off (1e-15 relative). A particle with more neighbours than the list holds
-walks instead.
+walk's to round-off (1e-15 relative). It also keeps each pair's dW/dr / r: the positions do not
+move between the first pass and the momentum pass, which then skips a root, a division and the
+kernel's branch per pair (0.64 ms against 1.03 ms at 3k particles on one thread). A particle
+with more neighbours than the list holds walks instead.
 """
 import math
 
 import taichi as ti
+
+from .kernel import kernel_derivative, kernel_gradient
 
 LIST_CAPACITY_FACTOR = 3.0   # list room, in neighbours of a regular lattice: compression, clumps
 
@@ -29,8 +34,8 @@ LIST_CAPACITY_FACTOR = 3.0   # list room, in neighbours of a regular lattice: co
 @ti.data_oriented
 class Neighbours:
     # the step's first pass writes the list before any pass reads it: no checkpoint needs it
-    # (n x 64 int32, 82 MB at 320k particles)
-    rebuilt_each_step = ("neighbour", "fluid_count", "count")
+    # (n x 64 int32 and n x 64 float, 82 + 164 MB at 320k particles in f64)
+    rebuilt_each_step = ("neighbour", "fluid_count", "count", "gradient_factor")
 
     def __init__(self, fluid, fluid_grid, walls, wall_grid, support: float, dx: float):
         self.fluid = fluid
@@ -43,13 +48,17 @@ class Neighbours:
         self.neighbour = ti.field(ti.i32, (n, self.capacity))   # fluid j, then virtual b
         self.fluid_count = ti.field(ti.i32, n)
         self.count = ti.field(ti.i32, n)                          # all pairs, listed or not
+        # dW/dr / r of each listed pair, from the first pass: positions do not move before the
+        # momentum pass, which then takes grad W = x_ij dW/dr / r without a root or a division
+        self.gradient_factor = ti.field(float, (n, self.capacity))
+        self.h = support / 2.0
 
     @ti.func
     def each_recording(self, i, task: ti.template(), state: ti.template()):
         """`each` for fluid particle i, listing its pairs first (the step's first pass over
         the fluid, after the sort)."""
         self.record(i)
-        self.each_listed(i, task, state)
+        self._each_listed(i, task, state, True)
 
     @ti.func
     def record(self, i):
@@ -80,16 +89,20 @@ class Neighbours:
     def each_listed(self, i, task: ti.template(), state: ti.template()):
         """`each` for fluid particle i from the step's list (a task without the self pair);
         a particle with more pairs than the list holds walks its cells instead."""
+        self._each_listed(i, task, state, False)
+
+    @ti.func
+    def _each_listed(self, i, task: ti.template(), state: ti.template(), recording: ti.template()):
         ti.static_assert(not task.includes_self, "the list holds no self pairs")
         x = self.fluid.x[i]
         listed = self.count[i] <= self.capacity
         split = self.fluid_count[i]
-        self._visit(self.fluid_grid, self.fluid.x, i, x, task, state, False, listed, 0, split)
-        self._visit(self.wall_grid, self.walls.x, i, x, task, state, True, listed, split, self.count[i])
+        self._visit(self.fluid_grid, self.fluid.x, i, x, task, state, False, listed, 0, split, recording)
+        self._visit(self.wall_grid, self.walls.x, i, x, task, state, True, listed, split, self.count[i], recording)
 
     @ti.func
     def _visit(self, grid: ti.template(), points: ti.template(), i, x, task: ti.template(),
-               state: ti.template(), virtual: ti.template(), listed, first, last):
+               state: ti.template(), virtual: ti.template(), listed, first, last, recording: ti.template()):
         """Slots first..last of the list as one column, or the cell walk: one loop, so each
         task is compiled in once (a second copy for the walk cost start-up time)."""
         cell = grid.cell_coords(x)
@@ -113,7 +126,23 @@ class Neighbours:
                         if visit:
                             visit = self.walls.faces(j, x)
                 if visit:
-                    if ti.static(virtual):
+                    if ti.static(hasattr(task, "fluid_gradient")):
+                        # a task that takes grad W = x_ij dW/dr / r: computed by the recording
+                        # pass (and by a walk) and listed for the passes after it
+                        factor = 0.0
+                        if ti.static(recording) or not listed:
+                            r = ti.sqrt(r2)
+                            factor = kernel_derivative(r, self.h) / r
+                            if ti.static(recording):
+                                if listed:
+                                    self.gradient_factor[i, k] = factor
+                        else:
+                            factor = self.gradient_factor[i, k]
+                        if ti.static(virtual):
+                            task.virtual_gradient(i, j, x_ij, r2, factor * x_ij, state)
+                        else:
+                            task.fluid_gradient(i, j, x_ij, r2, factor * x_ij, state)
+                    elif ti.static(virtual):
                         task.virtual(i, j, x_ij, r2, state)
                     else:
                         task.fluid(i, j, x_ij, r2, state)
@@ -146,9 +175,23 @@ class Neighbours:
                 # r = 0 only for the particle itself: kernel sums take it, gradients cannot
                 if ti.static(-1.0 if task.includes_self else 0.0) < r2 < self.support2:
                     if ti.static(not virtual):
-                        task.fluid(i, j, x_ij, r2, state)
+                        self._fluid_pair(i, j, x_ij, r2, task, state)
                     elif ti.static(facing):
                         if self.walls.faces(j, x):
-                            task.virtual(i, j, x_ij, r2, state)
+                            self._virtual_pair(i, j, x_ij, r2, task, state)
                     else:
-                        task.virtual(i, j, x_ij, r2, state)
+                        self._virtual_pair(i, j, x_ij, r2, task, state)
+
+    @ti.func
+    def _fluid_pair(self, i, j, x_ij, r2, task: ti.template(), state: ti.template()):
+        if ti.static(hasattr(task, "fluid_gradient")):
+            task.fluid_gradient(i, j, x_ij, r2, kernel_gradient(x_ij, ti.sqrt(r2), self.h), state)
+        else:
+            task.fluid(i, j, x_ij, r2, state)
+
+    @ti.func
+    def _virtual_pair(self, i, b, x_ib, r2, task: ti.template(), state: ti.template()):
+        if ti.static(hasattr(task, "virtual_gradient")):
+            task.virtual_gradient(i, b, x_ib, r2, kernel_gradient(x_ib, ti.sqrt(r2), self.h), state)
+        else:
+            task.virtual(i, b, x_ib, r2, state)

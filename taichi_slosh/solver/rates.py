@@ -5,7 +5,7 @@ import taichi as ti
 from . import terms as physics
 from .frame import rotating_frame_acceleration
 from .geometry import bulk_viscosity
-from .kernel import DIM, kernel_gradient
+from .kernel import DIM
 
 ContinuityState = ti.types.struct(
     v=ti.types.vector(DIM, float), rho=float,
@@ -125,10 +125,8 @@ class Rates:
             s.drho += physics.continuity_rate(m_j, v_ij, grad_w)
 
     @ti.func
-    def pair_acceleration(self, s: ti.template(), x_ij, r2, v_j, jump, rho_j, p_j, m_j, R_j, L_j):
+    def pair_acceleration(self, s: ti.template(), x_ij, r2, grad_w, v_j, jump, rho_j, p_j, m_j, R_j, L_j):
         """`jump` is the velocity difference the dissipation acts on."""
-        r = ti.sqrt(r2)
-        grad_w = kernel_gradient(x_ij, r, self.h)
         grad_c = s.L @ grad_w
         v_ij = s.v - v_j
         acc = ti.Vector.zero(float, DIM)
@@ -145,7 +143,8 @@ class Rates:
             acc += physics.artificial_viscosity(m_j, self.av_alpha, self.c, self.h, s.rho, rho_j, x_ij, r2, jump,
                                                 grad_w)
         if ti.static(self.terms.riemann_dissipation):
-            acc += physics.riemann_dissipation(m_j, self.riemann_eta, self.c, s.rho, rho_j, x_ij, r, jump, grad_w)
+            acc += physics.riemann_dissipation(m_j, self.riemann_eta, self.c, s.rho, rho_j, x_ij, ti.sqrt(r2), jump,
+                                               grad_w)
         return acc
 
 
@@ -158,10 +157,11 @@ class _RateTask:
 
 @ti.data_oriented
 class _Continuity(_RateTask):
+    """Takes grad W from the pair list (Neighbours.gradient_factor)."""
+
     @ti.func
-    def fluid(self, i, j, x_ij, r2, s: ti.template()):
+    def fluid_gradient(self, i, j, x_ij, r2, grad_w, s: ti.template()):
         rt, fl = self.rates, self.rates.fluid_set
-        grad_w = kernel_gradient(x_ij, ti.sqrt(r2), rt.h)
         m_j, rho_j = fl.mass[j], fl.rho[j]
         rt.add_continuity(s, m_j, s.v - fl.v[j], grad_w)
         if ti.static(rt.terms.density_diffusion):
@@ -174,9 +174,8 @@ class _Continuity(_RateTask):
                                                 grad_w)
 
     @ti.func
-    def virtual(self, i, b, x_ib, r2, s: ti.template()):
+    def virtual_gradient(self, i, b, x_ib, r2, grad_w, s: ti.template()):
         rt, w = self.rates, self.rates.walls
-        grad_w = kernel_gradient(x_ib, ti.sqrt(r2), rt.h)
         v_b = w.v[b]
         if ti.static(rt.terms.continuity_walls_at_rest):
             v_b = ti.Vector.zero(float, DIM)   # the wall's own velocity in the tank frame
@@ -185,8 +184,10 @@ class _Continuity(_RateTask):
 
 @ti.data_oriented
 class _Momentum(_RateTask):
+    """Takes grad W from the pair list (Neighbours.gradient_factor)."""
+
     @ti.func
-    def fluid(self, i, j, x_ij, r2, s: ti.template()):
+    def fluid_gradient(self, i, j, x_ij, r2, grad_w, s: ti.template()):
         rt, fl = self.rates, self.rates.fluid_set
         rho_j = fl.rho[j]
         R_j = ti.Matrix.zero(float, DIM, DIM)
@@ -201,13 +202,13 @@ class _Momentum(_RateTask):
             # the jump between the two sides' linear reconstructions at the midpoint
             # (v_j = v_i - G x_ij on a linear field), so waves see almost no dissipation
             jump -= 0.5 * (s.G + fl.grad_v[j]) @ x_ij
-        s.acc += rt.pair_acceleration(s, x_ij, r2, v_j, jump, rho_j, rt.momentum_pressure(j), fl.mass[j], R_j, L_j)
+        s.acc += rt.pair_acceleration(s, x_ij, r2, grad_w, v_j, jump, rho_j, rt.momentum_pressure(j), fl.mass[j], R_j, L_j)
         if ti.static(rt.terms.hyperviscosity):
             k = physics.laplacian_weight(fl.mass[j], s.rho, rho_j, r2, ti.sqrt(r2), rt.h)
             s.acc += physics.hyperviscosity(rt.nu4, k, fl.laplacian_v[i], fl.laplacian_v[j])
 
     @ti.func
-    def virtual(self, i, b, x_ib, r2, s: ti.template()):
+    def virtual_gradient(self, i, b, x_ib, r2, grad_w, s: ti.template()):
         rt, w = self.rates, self.rates.walls
         # a wall carries the stress of the fluid beside it (zero normal gradient)
         # ... and its correction: L_b = L_i (an identity there would leave p_i (L_i - I) sum grad W)
@@ -223,5 +224,5 @@ class _Momentum(_RateTask):
             # fluid beside the wall (w.v = -that, Eq. 30), so the noise is damped, the shear not
             n = w.normal[b]
             jump += 2.0 * (w.v[b] - w.v[b].dot(n) * n)
-        s.acc += rt.pair_acceleration(s, x_ib, r2, w.v[b], jump, w.rho[b], w.p[b], w.mass[b], s.R, s.L)
-        s.acc += w.repulsion(b, x_ib, ti.sqrt(r2))
+        s.acc += rt.pair_acceleration(s, x_ib, r2, grad_w, w.v[b], jump, w.rho[b], w.p[b], w.mass[b], s.R, s.L)
+        s.acc += w.repulsion(b, x_ib, r2)

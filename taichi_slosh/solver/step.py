@@ -45,14 +45,14 @@ class _GradientsAndContinuity:
         self.corrections, self.continuity = corrections, continuity
 
     @ti.func
-    def fluid(self, i, j, x_ij, r2, s: ti.template()):
-        self.corrections.fluid(i, j, x_ij, r2, s.gradient)
-        self.continuity.fluid(i, j, x_ij, r2, s.continuity)
+    def fluid_gradient(self, i, j, x_ij, r2, grad_w, s: ti.template()):
+        self.corrections.fluid_gradient(i, j, x_ij, r2, grad_w, s.gradient)
+        self.continuity.fluid_gradient(i, j, x_ij, r2, grad_w, s.continuity)
 
     @ti.func
-    def virtual(self, i, b, x_ib, r2, s: ti.template()):
-        self.corrections.virtual(i, b, x_ib, r2, s.gradient)
-        self.continuity.virtual(i, b, x_ib, r2, s.continuity)
+    def virtual_gradient(self, i, b, x_ib, r2, grad_w, s: ti.template()):
+        self.corrections.virtual_gradient(i, b, x_ib, r2, grad_w, s.gradient)
+        self.continuity.virtual_gradient(i, b, x_ib, r2, grad_w, s.continuity)
 
 
 @ti.data_oriented

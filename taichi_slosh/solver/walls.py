@@ -188,12 +188,12 @@ class CoupledWalls:
 
     # ---------------------------------------------------------------- force, Eq. (25)-(28)
     @ti.func
-    def repulsion(self, b, x_ib, r):
-        """Acceleration of a fluid particle at x_ib from virtual b: the soft force of a
-        repulsive particle, nothing from a ghost."""
+    def repulsion(self, b, x_ib, r2):
+        """Acceleration of a fluid particle at x_ib (|x_ib|^2 = r2) from virtual b: the soft
+        force of a repulsive particle, nothing from a ghost."""
         force = ti.Vector.zero(float, DIM)
         if self.kind[b] == REPULSIVE:
-            force = repulsive_force(x_ib, r, self.h, self.dx, self.c2)
+            force = repulsive_force(x_ib, ti.sqrt(r2), self.h, self.dx, self.c2)
         return force
 
     # ---------------------------------------------------------------- values, Eq. (29)-(30)
