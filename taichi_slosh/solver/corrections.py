@@ -3,7 +3,7 @@ gradient for the eddy viscosity (Eq. 20-24) and the Shepard density filter (Eq. 
 import taichi as ti
 
 from . import status, terms as physics
-from .kernel import DIM, kernel_gradient, kernel_value
+from .kernel import DIM, kernel_value
 
 GradientSums = ti.types.struct(
     v=ti.types.vector(DIM, float),        # v_i
@@ -48,12 +48,8 @@ class GradientCorrection:
             s.support += V * kernel_value(ti.sqrt(r2), self.h)
 
     @ti.func
-    def fluid(self, i, j, x_ij, r2, s: ti.template()):
-        self.fluid_gradient(i, j, x_ij, r2, kernel_gradient(x_ij, ti.sqrt(r2), self.h), s)
-
-    @ti.func
     def fluid_gradient(self, i, j, x_ij, r2, gw, s: ti.template()):
-        """`fluid` with grad W given (the step's pair list computes it once per pair)."""
+        """A fluid pair, with grad W given (the step's pair list computes it once per pair)."""
         fl = self.fluid_set
         V = fl.volume(j)
         self._add(s, V, x_ij, r2, gw, fl.v[j], fl.rho[j])
@@ -64,10 +60,6 @@ class GradientCorrection:
             s.laplacian_x += k * x_ij
             s.fluid_M += V * gw.outer_product(-x_ij)
             s.fluid_G += V * (fl.v[j] - s.v).outer_product(gw)
-
-    @ti.func
-    def virtual(self, i, b, x_ib, r2, s: ti.template()):
-        self.virtual_gradient(i, b, x_ib, r2, kernel_gradient(x_ib, ti.sqrt(r2), self.h), s)
 
     @ti.func
     def virtual_gradient(self, i, b, x_ib, r2, gw, s: ti.template()):

@@ -52,7 +52,7 @@ class PhasedLoop:
     waits for one that has not started, so no order of scheduling can deadlock; and which
     thread computes an item does not change what it computes (no sum crosses items), so the
     results are the plain loops', bit for bit. Elsewhere (GPUs, one thread) each phase is its
-    own top-level loop, serial where `serial` (the loop plan)."""
+    own top-level loop, serial where the phase is."""
 
     def __init__(self, cpu: bool, threads: int, phases: int):
         self.workers = threads if cpu and threads > 1 else 0

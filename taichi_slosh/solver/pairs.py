@@ -26,7 +26,7 @@ import math
 
 import taichi as ti
 
-from .kernel import kernel_derivative, kernel_gradient
+from .kernel import kernel_derivative
 
 LIST_CAPACITY_FACTOR = 3.0   # list room, in neighbours of a regular lattice: compression, clumps
 
@@ -126,26 +126,34 @@ class Neighbours:
                         if visit:
                             visit = self.walls.faces(j, x)
                 if visit:
+                    factor = 0.0   # dW/dr / r: computed by the recording pass (and a walk), listed for the passes after it
                     if ti.static(hasattr(task, "fluid_gradient")):
-                        # a task that takes grad W = x_ij dW/dr / r: computed by the recording
-                        # pass (and by a walk) and listed for the passes after it
-                        factor = 0.0
                         if ti.static(recording) or not listed:
-                            r = ti.sqrt(r2)
-                            factor = kernel_derivative(r, self.h) / r
+                            factor = self._gradient_factor(r2)
                             if ti.static(recording):
                                 if listed:
                                     self.gradient_factor[i, k] = factor
                         else:
                             factor = self.gradient_factor[i, k]
-                        if ti.static(virtual):
-                            task.virtual_gradient(i, j, x_ij, r2, factor * x_ij, state)
-                        else:
-                            task.fluid_gradient(i, j, x_ij, r2, factor * x_ij, state)
-                    elif ti.static(virtual):
-                        task.virtual(i, j, x_ij, r2, state)
-                    else:
-                        task.fluid(i, j, x_ij, r2, state)
+                    self._hand(i, j, x_ij, r2, factor, task, state, virtual)
+
+    @ti.func
+    def _gradient_factor(self, r2):
+        r = ti.sqrt(r2)
+        return kernel_derivative(r, self.h) / r
+
+    @ti.func
+    def _hand(self, i, j, x_ij, r2, factor, task: ti.template(), state: ti.template(), virtual: ti.template()):
+        """One pair to the task: with grad W = factor x_ij to a task that takes it."""
+        if ti.static(hasattr(task, "fluid_gradient")):
+            if ti.static(virtual):
+                task.virtual_gradient(i, j, x_ij, r2, factor * x_ij, state)
+            else:
+                task.fluid_gradient(i, j, x_ij, r2, factor * x_ij, state)
+        elif ti.static(virtual):
+            task.virtual(i, j, x_ij, r2, state)
+        else:
+            task.fluid(i, j, x_ij, r2, state)
 
     @ti.func
     def each(self, i, x, task: ti.template(), state: ti.template()):
@@ -174,24 +182,11 @@ class Neighbours:
                 r2 = x_ij.norm_sqr()
                 # r = 0 only for the particle itself: kernel sums take it, gradients cannot
                 if ti.static(-1.0 if task.includes_self else 0.0) < r2 < self.support2:
-                    if ti.static(not virtual):
-                        self._fluid_pair(i, j, x_ij, r2, task, state)
-                    elif ti.static(facing):
-                        if self.walls.faces(j, x):
-                            self._virtual_pair(i, j, x_ij, r2, task, state)
-                    else:
-                        self._virtual_pair(i, j, x_ij, r2, task, state)
-
-    @ti.func
-    def _fluid_pair(self, i, j, x_ij, r2, task: ti.template(), state: ti.template()):
-        if ti.static(hasattr(task, "fluid_gradient")):
-            task.fluid_gradient(i, j, x_ij, r2, kernel_gradient(x_ij, ti.sqrt(r2), self.h), state)
-        else:
-            task.fluid(i, j, x_ij, r2, state)
-
-    @ti.func
-    def _virtual_pair(self, i, b, x_ib, r2, task: ti.template(), state: ti.template()):
-        if ti.static(hasattr(task, "virtual_gradient")):
-            task.virtual_gradient(i, b, x_ib, r2, kernel_gradient(x_ib, ti.sqrt(r2), self.h), state)
-        else:
-            task.virtual(i, b, x_ib, r2, state)
+                    visit = True
+                    if ti.static(virtual and facing):
+                        visit = self.walls.faces(j, x)
+                    if visit:
+                        factor = 0.0
+                        if ti.static(hasattr(task, "fluid_gradient")):
+                            factor = self._gradient_factor(r2)
+                        self._hand(i, j, x_ij, r2, factor, task, state, virtual)
