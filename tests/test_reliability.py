@@ -48,8 +48,16 @@ def env():
 
 
 def start_cli(*args, preexec_fn=None):
+    """The CLI in a child with the stop signals at their defaults: a test runner started in
+    the background (`cmd &` in a script) passes SIGINT on ignored, and the run keeps an
+    ignored signal ignored, as nohup asks."""
+    def child():
+        for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
+            signal.signal(s, signal.SIG_DFL)
+        if preexec_fn is not None:
+            preexec_fn()
     return subprocess.Popen([sys.executable, "-m", "taichi_slosh", *args], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env=env(), preexec_fn=preexec_fn)
+                            stderr=subprocess.PIPE, text=True, env=env(), preexec_fn=child)
 
 
 def wait_for_stepping(proc, timeout=120):
