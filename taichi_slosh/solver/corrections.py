@@ -48,22 +48,22 @@ class GradientCorrection:
             s.support += V * kernel_value(ti.sqrt(r2), self.h)
 
     @ti.func
-    def fluid_gradient(self, i, j, x_ij, r2, gw, s: ti.template()):
+    def fluid_gradient(self, i, j, x_ij, r2, gw, softened, s: ti.template()):
         """A fluid pair, with grad W given (the step's pair list computes it once per pair)."""
         fl = self.fluid_set
-        V = fl.volume(j)
+        V = fl.step_volume(j)
         self._add(s, V, x_ij, r2, gw, fl.v[j], fl.rho[j])
         if ti.static(self.terms.hyperviscosity):
             # the fluid alone: walls and surface are free boundaries of the noise filter
-            k = physics.laplacian_weight(fl.mass[j], s.rho, fl.rho[j], r2, ti.sqrt(r2), self.h)
+            k = physics.laplacian_weight(fl.mass[j], s.rho, fl.rho[j], x_ij, gw, softened)
             s.laplacian_v += k * (s.v - fl.v[j])
             s.laplacian_x += k * x_ij
             s.fluid_M += V * gw.outer_product(-x_ij)
             s.fluid_G += V * (fl.v[j] - s.v).outer_product(gw)
 
     @ti.func
-    def virtual_gradient(self, i, b, x_ib, r2, gw, s: ti.template()):
-        self._add(s, self.walls.volume(b), x_ib, r2, gw, self.walls.v[b], self.walls.rho[b])
+    def virtual_gradient(self, i, b, x_ib, r2, gw, softened, s: ti.template()):
+        self._add(s, self.walls.step_volume(b), x_ib, r2, gw, self.walls.v[b], self.walls.rho[b])
 
     @ti.func
     def blended_inverse(self, M):

@@ -155,7 +155,7 @@ class _ReverseGradient:
     def _add(self, s: ti.template(), i, x_ij, r2, m_j, f_j, rho_j, L_j):
         fl = self.solver.fluid
         g = kernel_gradient(x_ij, ti.sqrt(r2), self.solver.h)
-        s.grad -= fl.rho[i] * physics.reverse_pressure_acceleration(m_j, s.f, fl.rho[i], f_j, rho_j,
+        s.grad -= fl.rho[i] * physics.reverse_pressure_acceleration(m_j, s.f, 1.0 / fl.rho[i], f_j, 1.0 / rho_j,
                                                                     fl.L[i] @ g, L_j @ g)
 
     @ti.func

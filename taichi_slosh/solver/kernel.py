@@ -7,6 +7,7 @@ import taichi as ti
 
 DIM = 2
 SIGMA = 10.0 / (7.0 * math.pi)
+SOFTENING = 0.01   # eta^2 / h^2 of the softened 1 / (r^2 + eta^2) of the Laplacian-type pair terms
 
 
 @ti.func
@@ -31,6 +32,23 @@ def kernel_derivative(r, h):
     elif q < 2.0:
         dw = -0.75 * (2.0 - q) ** 2
     return SIGMA / h ** (DIM + 1) * dw
+
+
+@ti.func
+def softened_inverse_square(r2, h):
+    """1 / (r^2 + 0.01 h^2): the diffusion's, the viscosities' and the Laplacian's 1/r^2,
+    kept finite at r = 0."""
+    return 1.0 / (r2 + SOFTENING * h * h)
+
+
+@ti.func
+def gradient_factor_and_softened(r2, h):
+    """dW/dr / r and softened_inverse_square(r2, h) of a pair from one division,
+    1 / (r (r^2 + eta^2)): a division costs as much as the rest of a pair's kernel."""
+    r = ti.sqrt(r2)
+    softened_r2 = r2 + SOFTENING * h * h
+    d = 1.0 / (r * softened_r2)
+    return kernel_derivative(r, h) * softened_r2 * d, r * d
 
 
 @ti.func

@@ -11,7 +11,9 @@ passed to `Neighbours.each`:
 `state` is the caller's local struct (the centre's values and the sums), passed by
 reference; Taichi inlines the task, so the indirection costs nothing. x_ij = x - x_j and
 r2 = |x_ij|^2 < (2h)^2. A task that needs grad_i W_ij defines `fluid_gradient(i, j, x_ij,
-r2, grad_w, state)` and `virtual_gradient(...)` instead, and is handed it.
+r2, grad_w, softened, state)` and `virtual_gradient(...)` instead, and is handed it with
+softened = 1 / (r2 + 0.01 h^2) (kernel.softened_inverse_square), which the first pass and a
+walk take from the same division as grad W.
 
 The step's own passes over the fluid (gradients, continuity, momentum) go through
 `each_listed`: the pairs of the walk, recorded by the step's first pass (`each_recording`),
@@ -26,7 +28,7 @@ import math
 
 import taichi as ti
 
-from .kernel import kernel_derivative
+from .kernel import gradient_factor_and_softened, softened_inverse_square
 
 LIST_CAPACITY_FACTOR = 3.0   # list room, in neighbours of a regular lattice: compression, clumps
 
@@ -126,30 +128,28 @@ class Neighbours:
                         if visit:
                             visit = self.walls.faces(j, x)
                 if visit:
-                    factor = 0.0   # dW/dr / r: computed by the recording pass (and a walk), listed for the passes after it
+                    # dW/dr / r: computed by the recording pass (and a walk), listed for the passes after it
+                    factor, softened = 0.0, 0.0
                     if ti.static(hasattr(task, "fluid_gradient")):
                         if ti.static(recording) or not listed:
-                            factor = self._gradient_factor(r2)
+                            factor, softened = gradient_factor_and_softened(r2, self.h)
                             if ti.static(recording):
                                 if listed:
                                     self.gradient_factor[i, k] = factor
                         else:
                             factor = self.gradient_factor[i, k]
-                    self._hand(i, j, x_ij, r2, factor, task, state, virtual)
+                            softened = softened_inverse_square(r2, self.h)   # compiled out where unused
+                    self._hand(i, j, x_ij, r2, factor, softened, task, state, virtual)
 
     @ti.func
-    def _gradient_factor(self, r2):
-        r = ti.sqrt(r2)
-        return kernel_derivative(r, self.h) / r
-
-    @ti.func
-    def _hand(self, i, j, x_ij, r2, factor, task: ti.template(), state: ti.template(), virtual: ti.template()):
+    def _hand(self, i, j, x_ij, r2, factor, softened, task: ti.template(), state: ti.template(),
+              virtual: ti.template()):
         """One pair to the task: with grad W = factor x_ij to a task that takes it."""
         if ti.static(hasattr(task, "fluid_gradient")):
             if ti.static(virtual):
-                task.virtual_gradient(i, j, x_ij, r2, factor * x_ij, state)
+                task.virtual_gradient(i, j, x_ij, r2, factor * x_ij, softened, state)
             else:
-                task.fluid_gradient(i, j, x_ij, r2, factor * x_ij, state)
+                task.fluid_gradient(i, j, x_ij, r2, factor * x_ij, softened, state)
         elif ti.static(virtual):
             task.virtual(i, j, x_ij, r2, state)
         else:
@@ -186,7 +186,7 @@ class Neighbours:
                     if ti.static(virtual and facing):
                         visit = self.walls.faces(j, x)
                     if visit:
-                        factor = 0.0
+                        factor, softened = 0.0, 0.0
                         if ti.static(hasattr(task, "fluid_gradient")):
-                            factor = self._gradient_factor(r2)
-                        self._hand(i, j, x_ij, r2, factor, task, state, virtual)
+                            factor, softened = gradient_factor_and_softened(r2, self.h)
+                        self._hand(i, j, x_ij, r2, factor, softened, task, state, virtual)

@@ -92,6 +92,7 @@ class TermSet:
 @ti.data_oriented
 class FluidParticles:
     """Moving particles, reordered by cell every step. `pid` follows each particle."""
+    rebuilt_each_step = ("inverse_rho", "p")   # the step sets them before any pass reads them
 
     def __init__(self, position, mass, density, terms: TermSet):
         n = len(position)
@@ -104,6 +105,10 @@ class FluidParticles:
         self.pid = ti.field(ti.i32, n)
         self.acc = ti.Vector.field(DIM, float, n)
         self.drho = ti.field(float, n)
+        # 1/rho, set by `reorder` and the step's density update: the pair terms multiply by it
+        # instead of dividing per pair (a division costs what a pair's multiplications do)
+        self.inverse_rho = ti.field(float, n)
+        self.p = ti.field(float, n)   # the pressure the momentum sees, set by the step's density update
         # the drift's output, gathered by `reorder` (rho_s is also the Shepard pass's output)
         self.x_s = ti.Vector.field(DIM, float, n)
         self.v_s = ti.Vector.field(DIM, float, n)
@@ -135,6 +140,16 @@ class FluidParticles:
         return self.mass[j] / self.rho[j]
 
     @ti.func
+    def step_volume(self, j):
+        """m_j / rho_j within the step's passes (inverse_rho is current there only)."""
+        return self.mass[j] * self.inverse_rho[j]
+
+    @ti.func
+    def set_density(self, i, rho):
+        self.rho[i] = rho
+        self.inverse_rho[i] = 1.0 / rho
+
+    @ti.func
     def stage(self, i, x, v):
         """Particle i's state after the drift, into the scratch that `reorder` gathers from."""
         self.x_s[i] = x
@@ -149,7 +164,7 @@ class FluidParticles:
         i = order[k]
         self.x[k] = self.x_s[i]
         self.v[k] = self.v_s[i]
-        self.rho[k] = self.rho_s[i]
+        self.set_density(k, self.rho_s[i])
         self.mass[k] = self.mass_s[i]
         self.pid[k] = self.pid_s[i]
         if ti.static(self.terms.density_gradient):

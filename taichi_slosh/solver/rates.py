@@ -15,7 +15,7 @@ ContinuityState = ti.types.struct(
     drho=float)
 
 MomentumState = ti.types.struct(
-    v=ti.types.vector(DIM, float), rho=float, p=float, L=ti.types.matrix(DIM, DIM, float),
+    v=ti.types.vector(DIM, float), rho=float, inverse_rho=float, p=float, L=ti.types.matrix(DIM, DIM, float),
     R=ti.types.matrix(DIM, DIM, float), G=ti.types.matrix(DIM, DIM, float), acc=ti.types.vector(DIM, float))
 
 
@@ -28,7 +28,7 @@ class Rates:
         self.c = sound_speed
         self.c2 = sound_speed**2
         self.rho0 = case.fluid.density
-        self.mu = case.fluid.density * case.fluid.viscosity
+        self.nu = case.fluid.viscosity
         self.delta = f.density_diffusion
         self.av_alpha = f.artificial_viscosity
         self.riemann_eta = f.riemann_limiter
@@ -70,6 +70,13 @@ class Rates:
             p += self.zeta * fl.drho[j]
         return p
 
+    @ti.func
+    def update_density(self, i, dt):
+        """rho_i += dt drho_i, with 1/rho_i and the momentum's pressure for the pairs."""
+        fl = self.fluid_set
+        fl.set_density(i, fl.rho[i] + dt * fl.drho[i])
+        fl.p[i] = self.momentum_pressure(i)
+
     # ---------------------------------------------------------------- Eq. (5)
     @ti.func
     def continuity_begin(self, i, frame):
@@ -107,7 +114,7 @@ class Rates:
     def acceleration(self, i, pairs: ti.template(), frame):
         fl = self.fluid_set
         x_i, v_i, rho_i = fl.x[i], fl.v[i], fl.rho[i]
-        s = MomentumState(v=v_i, rho=rho_i, p=self.momentum_pressure(i), L=self.centre_correction(i),
+        s = MomentumState(v=v_i, rho=rho_i, inverse_rho=fl.inverse_rho[i], p=fl.p[i], L=self.centre_correction(i),
                           R=ti.Matrix.zero(float, DIM, DIM), G=ti.Matrix.zero(float, DIM, DIM),
                           acc=ti.Vector.zero(float, DIM))
         if ti.static(self.terms.turbulence):
@@ -125,26 +132,29 @@ class Rates:
             s.drho += physics.continuity_rate(m_j, v_ij, grad_w)
 
     @ti.func
-    def pair_acceleration(self, s: ti.template(), x_ij, r2, grad_w, v_j, jump, rho_j, p_j, m_j, R_j, L_j):
+    def pair_acceleration(self, s: ti.template(), x_ij, r2, grad_w, v_j, jump, rho_j, inverse_rho_j, p_j, m_j,
+                          R_j, L_j):
         """`jump` is the velocity difference the dissipation acts on."""
         grad_c = s.L @ grad_w
         v_ij = s.v - v_j
         acc = ti.Vector.zero(float, DIM)
         if ti.static(self.terms.reverse_kgc):
-            acc = physics.reverse_pressure_acceleration(m_j, s.p, s.rho, p_j, rho_j, grad_c, L_j @ grad_w)
+            acc = physics.reverse_pressure_acceleration(m_j, s.p, s.inverse_rho, p_j, inverse_rho_j, grad_c,
+                                                        L_j @ grad_w)
         else:
-            acc = physics.pressure_acceleration(m_j, s.p, s.rho, p_j, rho_j, grad_c)
+            acc = physics.pressure_acceleration(m_j, s.p, s.inverse_rho, p_j, inverse_rho_j, grad_c)
+        reciprocal = 0.0
+        if ti.static(self.terms.laminar_viscosity or self.terms.artificial_viscosity):
+            reciprocal = physics.viscous_reciprocal(s.rho, rho_j, r2, self.h)
         if ti.static(self.terms.laminar_viscosity):
-            acc += physics.laminar_viscosity(m_j, self.mu * s.rho / self.rho0, self.mu * rho_j / self.rho0,
-                                             s.rho, rho_j, x_ij, r2, v_ij, grad_w, self.h)
+            acc += physics.laminar_viscosity(m_j, self.nu, x_ij, v_ij, grad_w, reciprocal)
         if ti.static(self.terms.turbulence):
-            acc += physics.turbulent_stress_acceleration(m_j, s.R, s.rho, R_j, rho_j, grad_c)
+            acc += physics.turbulent_stress_acceleration(m_j, s.R, s.inverse_rho, R_j, inverse_rho_j, grad_c)
         if ti.static(self.terms.artificial_viscosity):
-            acc += physics.artificial_viscosity(m_j, self.av_alpha, self.c, self.h, s.rho, rho_j, x_ij, r2, jump,
-                                                grad_w)
+            acc += physics.artificial_viscosity(m_j, self.av_alpha, self.c, self.h, x_ij, jump, grad_w, reciprocal)
         if ti.static(self.terms.riemann_dissipation):
-            acc += physics.riemann_dissipation(m_j, self.riemann_eta, self.c, s.rho, rho_j, x_ij, ti.sqrt(r2), jump,
-                                               grad_w)
+            acc += physics.riemann_dissipation(m_j, self.riemann_eta, self.c, s.rho, s.inverse_rho, rho_j,
+                                               inverse_rho_j, x_ij, ti.sqrt(r2), jump, grad_w)
         return acc
 
 
@@ -160,7 +170,7 @@ class _Continuity(_RateTask):
     """Takes grad W from the pair list (Neighbours.gradient_factor)."""
 
     @ti.func
-    def fluid_gradient(self, i, j, x_ij, r2, grad_w, s: ti.template()):
+    def fluid_gradient(self, i, j, x_ij, r2, grad_w, softened, s: ti.template()):
         rt, fl = self.rates, self.rates.fluid_set
         m_j, rho_j = fl.mass[j], fl.rho[j]
         rt.add_continuity(s, m_j, s.v - fl.v[j], grad_w)
@@ -170,11 +180,11 @@ class _Continuity(_RateTask):
                 jump = -0.5 * (s.grad_rho + fl.grad_rho_previous[j]).dot(x_ij)
             else:
                 jump = rt.rho0 * s.gravity.dot(-x_ij) / rt.c2
-            s.drho += physics.density_diffusion(rt.delta, rt.h, rt.c, m_j / rho_j, s.rho, rho_j, jump, x_ij, r2,
-                                                grad_w)
+            s.drho += physics.density_diffusion(rt.delta, rt.h, rt.c, fl.step_volume(j), s.rho, rho_j, jump, x_ij,
+                                                grad_w, softened)
 
     @ti.func
-    def virtual_gradient(self, i, b, x_ib, r2, grad_w, s: ti.template()):
+    def virtual_gradient(self, i, b, x_ib, r2, grad_w, softened, s: ti.template()):
         rt, w = self.rates, self.rates.walls
         v_b = w.v[b]
         if ti.static(rt.terms.continuity_walls_at_rest):
@@ -187,7 +197,7 @@ class _Momentum(_RateTask):
     """Takes grad W from the pair list (Neighbours.gradient_factor)."""
 
     @ti.func
-    def fluid_gradient(self, i, j, x_ij, r2, grad_w, s: ti.template()):
+    def fluid_gradient(self, i, j, x_ij, r2, grad_w, softened, s: ti.template()):
         rt, fl = self.rates, self.rates.fluid_set
         rho_j = fl.rho[j]
         R_j = ti.Matrix.zero(float, DIM, DIM)
@@ -202,13 +212,14 @@ class _Momentum(_RateTask):
             # the jump between the two sides' linear reconstructions at the midpoint
             # (v_j = v_i - G x_ij on a linear field), so waves see almost no dissipation
             jump -= 0.5 * (s.G + fl.grad_v[j]) @ x_ij
-        s.acc += rt.pair_acceleration(s, x_ij, r2, grad_w, v_j, jump, rho_j, rt.momentum_pressure(j), fl.mass[j], R_j, L_j)
+        s.acc += rt.pair_acceleration(s, x_ij, r2, grad_w, v_j, jump, rho_j, fl.inverse_rho[j], fl.p[j],
+                                      fl.mass[j], R_j, L_j)
         if ti.static(rt.terms.hyperviscosity):
-            k = physics.laplacian_weight(fl.mass[j], s.rho, rho_j, r2, ti.sqrt(r2), rt.h)
+            k = physics.laplacian_weight(fl.mass[j], s.rho, rho_j, x_ij, grad_w, softened)
             s.acc += physics.hyperviscosity(rt.nu4, k, fl.laplacian_v[i], fl.laplacian_v[j])
 
     @ti.func
-    def virtual_gradient(self, i, b, x_ib, r2, grad_w, s: ti.template()):
+    def virtual_gradient(self, i, b, x_ib, r2, grad_w, softened, s: ti.template()):
         rt, w = self.rates, self.rates.walls
         # a wall carries the stress of the fluid beside it (zero normal gradient)
         # ... and its correction: L_b = L_i (an identity there would leave p_i (L_i - I) sum grad W)
@@ -224,5 +235,6 @@ class _Momentum(_RateTask):
             # fluid beside the wall (w.v = -that, Eq. 30), so the noise is damped, the shear not
             n = w.normal[b]
             jump += 2.0 * (w.v[b] - w.v[b].dot(n) * n)
-        s.acc += rt.pair_acceleration(s, x_ib, r2, grad_w, w.v[b], jump, w.rho[b], w.p[b], w.mass[b], s.R, s.L)
+        s.acc += rt.pair_acceleration(s, x_ib, r2, grad_w, w.v[b], jump, w.rho[b], w.inverse_rho[b], w.p[b], w.mass[b],
+                                      s.R, s.L)
         s.acc += w.repulsion(b, x_ib, r2)

@@ -45,14 +45,14 @@ class _GradientsAndContinuity:
         self.corrections, self.continuity = corrections, continuity
 
     @ti.func
-    def fluid_gradient(self, i, j, x_ij, r2, grad_w, s: ti.template()):
-        self.corrections.fluid_gradient(i, j, x_ij, r2, grad_w, s.gradient)
-        self.continuity.fluid_gradient(i, j, x_ij, r2, grad_w, s.continuity)
+    def fluid_gradient(self, i, j, x_ij, r2, grad_w, softened, s: ti.template()):
+        self.corrections.fluid_gradient(i, j, x_ij, r2, grad_w, softened, s.gradient)
+        self.continuity.fluid_gradient(i, j, x_ij, r2, grad_w, softened, s.continuity)
 
     @ti.func
-    def virtual_gradient(self, i, b, x_ib, r2, grad_w, s: ti.template()):
-        self.corrections.virtual_gradient(i, b, x_ib, r2, grad_w, s.gradient)
-        self.continuity.virtual_gradient(i, b, x_ib, r2, grad_w, s.continuity)
+    def virtual_gradient(self, i, b, x_ib, r2, grad_w, softened, s: ti.template()):
+        self.corrections.virtual_gradient(i, b, x_ib, r2, grad_w, softened, s.gradient)
+        self.continuity.virtual_gradient(i, b, x_ib, r2, grad_w, softened, s.continuity)
 
 
 @ti.data_oriented
@@ -147,7 +147,7 @@ class Solver:
 
     @ti.func
     def _density_update(self, i, args):
-        self.fluid.rho[i] += args.dt * self.fluid.drho[i]
+        self.rates.update_density(i, args.dt)
 
     @ti.func
     def _shepard_density(self, i, args):

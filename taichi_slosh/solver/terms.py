@@ -3,12 +3,14 @@
 
 Pair terms take particle i's and neighbour j's values and return i's share; `grad_w` is
 grad_i W_ij, `grad_c` the gradient actually used for the term (L_i grad_i W_ij with KGC).
-Equation numbers are those of Shao et al. (2012).
+They take 1/rho (`inverse_rho_i`, kept per particle) and the viscosities' shared reciprocal
+`viscous_reciprocal` rather than divide per pair: on these CPUs a pair's divisions cost as much
+as the rest of its arithmetic. Equation numbers are those of Shao et al. (2012).
 """
 import taichi as ti
 
 from .. import eos
-from .kernel import DIM, kernel_derivative
+from .kernel import DIM, SOFTENING
 
 # the equation of state, compiled from its one (numpy-shared) definition
 gauge_pressure = ti.func(eos.gauge_pressure)
@@ -22,44 +24,51 @@ def continuity_rate(m_j, v_ij, grad_c):
 
 
 @ti.func
-def pressure_acceleration(m_j, p_i, rho_i, p_j, rho_j, grad_c):
-    """Eq. (6), first term."""
-    return -m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j)) * grad_c
+def pressure_acceleration(m_j, p_i, inverse_rho_i, p_j, inverse_rho_j, grad_c):
+    """Eq. (6), first term: -m_j (p_i / rho_i^2 + p_j / rho_j^2) grad_c."""
+    return -m_j * (p_i * inverse_rho_i * inverse_rho_i + p_j * inverse_rho_j * inverse_rho_j) * grad_c
 
 
 @ti.func
-def reverse_pressure_acceleration(m_j, p_i, rho_i, p_j, rho_j, corrected_i, corrected_j):
+def reverse_pressure_acceleration(m_j, p_i, inverse_rho_i, p_j, inverse_rho_j, corrected_i, corrected_j):
     """Reverse KGC (Zhang, Adams & Hu 2024): -V_i sum_j V_j (p_i L_j + p_j L_i) grad W / m_i,
     with corrected_i = L_i grad W_ij, corrected_j = L_j grad W_ij. Antisymmetric in i, j."""
-    return -m_j / (rho_i * rho_j) * (p_i * corrected_j + p_j * corrected_i)
+    return -m_j * inverse_rho_i * inverse_rho_j * (p_i * corrected_j + p_j * corrected_i)
 
 
 @ti.func
-def laminar_viscosity(m_j, mu_i, mu_j, rho_i, rho_j, x_ij, r2, v_ij, grad_w, h):
-    """Eq. (6), second term (Morris et al. 1997)."""
-    rho_sum = rho_i + rho_j
-    return 4.0 * m_j * (mu_i + mu_j) * x_ij.dot(grad_w) / (rho_sum * rho_sum * (r2 + 0.01 * h * h)) * v_ij
+def viscous_reciprocal(rho_i, rho_j, r2, h):
+    """1 / ((rho_i + rho_j)(r^2 + 0.01 h^2)), the one division of the laminar and the
+    artificial viscosity of a pair."""
+    return 1.0 / ((rho_i + rho_j) * (r2 + SOFTENING * h * h))
 
 
 @ti.func
-def turbulent_stress_acceleration(m_j, R_i, rho_i, R_j, rho_j, grad_c):
+def laminar_viscosity(m_j, nu, x_ij, v_ij, grad_w, reciprocal):
+    """Eq. (6), second term (Morris et al. 1997), 4 m_j (mu_i + mu_j) x_ij.grad W v_ij /
+    ((rho_i + rho_j)^2 (r^2 + 0.01 h^2)), with mu = rho nu: mu_i + mu_j = nu (rho_i + rho_j)."""
+    return 4.0 * m_j * nu * x_ij.dot(grad_w) * reciprocal * v_ij
+
+
+@ti.func
+def turbulent_stress_acceleration(m_j, R_i, inverse_rho_i, R_j, inverse_rho_j, grad_c):
     """Eq. (24): (1/rho) div(rho R) with kinematic Reynolds stresses R."""
-    return m_j * (R_i / rho_i + R_j / rho_j) @ grad_c
+    return m_j * (R_i * inverse_rho_i + R_j * inverse_rho_j) @ grad_c
 
 
 @ti.func
-def artificial_viscosity(m_j, alpha, c, h, rho_i, rho_j, x_ij, r2, v_ij, grad_w):
-    """Monaghan's artificial viscosity, acting on approaching pairs only."""
+def artificial_viscosity(m_j, alpha, c, h, x_ij, v_ij, grad_w, reciprocal):
+    """Monaghan's artificial viscosity, acting on approaching pairs only:
+    m_j alpha c mu_ij / rho_bar grad W, mu_ij = h v_ij.x_ij / (r^2 + 0.01 h^2), rho_bar the mean."""
     acc = ti.Vector.zero(float, DIM)
     vx = v_ij.dot(x_ij)
     if vx < 0.0:
-        mu = h * vx / (r2 + 0.01 * h * h)
-        acc = m_j * alpha * c * mu / (0.5 * (rho_i + rho_j)) * grad_w
+        acc = 2.0 * m_j * alpha * c * h * vx * reciprocal * grad_w
     return acc
 
 
 @ti.func
-def riemann_dissipation(m_j, eta, c, rho_i, rho_j, x_ij, r, jump, grad_w):
+def riemann_dissipation(m_j, eta, c, rho_i, inverse_rho_i, rho_j, inverse_rho_j, x_ij, r, jump, grad_w):
     """The dissipative part of the Riemann pressure p* (Zhang, Hu & Adams 2017):
     p_d = rho_bar c beta dU / 2 with the low-dissipation limiter beta = min(eta dU / c, 1),
     dU = -(v_ij . e_ij) > 0 on approaching pairs only; its share of -2 m_j p* / (rho_i rho_j) grad W."""
@@ -68,25 +77,25 @@ def riemann_dissipation(m_j, eta, c, rho_i, rho_j, x_ij, r, jump, grad_w):
     if approach > 0.0:
         beta = ti.min(eta * approach / c, 1.0)
         p_d = 0.25 * (rho_i + rho_j) * c * beta * approach
-        acc = -2.0 * m_j * p_d / (rho_i * rho_j) * grad_w
+        acc = -2.0 * m_j * p_d * inverse_rho_i * inverse_rho_j * grad_w
     return acc
 
 
 @ti.func
-def density_diffusion(delta, h, c, V_j, rho_i, rho_j, hydrostatic_jump, x_ij, r2, grad_w):
-    """delta-SPH (Molteni & Colagrossi 2009) on the dynamic density: the hydrostatic
-    difference rho0 g.(x_j - x_i)/c^2 is taken out so a still tank stays still
-    (Fourtakas et al. 2019)."""
+def density_diffusion(delta, h, c, V_j, rho_i, rho_j, hydrostatic_jump, x_ij, grad_w, softened):
+    """delta-SPH (Molteni & Colagrossi 2009) on the dynamic density, 2 delta h c psi
+    (-x_ij.grad W) / (r^2 + 0.01 h^2) V_j: the hydrostatic difference rho0 g.(x_j - x_i)/c^2 is
+    taken out so a still tank stays still (Fourtakas et al. 2019)."""
     psi = (rho_j - rho_i) - hydrostatic_jump
-    return 2.0 * delta * h * c * psi * (-x_ij.dot(grad_w)) / (r2 + 0.01 * h * h) * V_j
+    return 2.0 * delta * h * c * psi * (-x_ij.dot(grad_w)) * softened * V_j
 
 
 @ti.func
-def laplacian_weight(m_j, rho_i, rho_j, r2, r, h):
+def laplacian_weight(m_j, rho_i, rho_j, x_ij, grad_w, softened):
     """k_ij / m_i of the Laplacian lap v_i = sum_j k_ij (v_i - v_j) / m_i (Morris et al. 1997),
     k_ij = 4 m_i m_j / (rho_i + rho_j) x_ij . grad W / (r^2 + 0.01 h^2): symmetric in i and j, so
     sum_i m_i u_i . lap w_i is symmetric in u and w, and never positive for u = w."""
-    return 4.0 * m_j / (rho_i + rho_j) * r * kernel_derivative(r, h) / (r2 + 0.01 * h * h)
+    return 4.0 * m_j / (rho_i + rho_j) * x_ij.dot(grad_w) * softened
 
 
 @ti.func

@@ -145,6 +145,7 @@ class CoupledWalls:
         self.kind = ti.field(ti.i32, m)
         self.mass = ti.field(float, m)
         self.rho = ti.field(float, m)
+        self.inverse_rho = ti.field(float, m)   # 1/rho, for the fluid's pair terms (set with rho)
         self.v = ti.Vector.field(DIM, float, m)
         self.p = ti.field(float, m)
         self.wet = ti.field(float, m)   # Shepard sum of a repulsive particle's fluid neighbours
@@ -185,6 +186,11 @@ class CoupledWalls:
     @ti.func
     def volume(self, b):
         return self.mass[b] / self.rho[b]
+
+    @ti.func
+    def step_volume(self, b):
+        """m_b / rho_b within the step's passes (after the wall values of the step)."""
+        return self.mass[b] * self.inverse_rho[b]
 
     # ---------------------------------------------------------------- force, Eq. (25)-(28)
     @ti.func
@@ -252,6 +258,7 @@ class CoupledWalls:
             self.rho[b] = self.rho0
             self.p[b] = 0.0
             self.v[b] = ti.Vector.zero(float, DIM)
+        self.inverse_rho[b] = 1.0 / self.rho[b]
 
     @ti.func
     def carried(self, rho_j, x_bj, body_force):
