@@ -73,12 +73,12 @@ class CellGrid:
             self.count[k] -= 1
             self.order[self.start[k] + self.count[k]] = i
 
-    def bin_static(self, points: np.ndarray) -> np.ndarray:
+    def bin_static(self, points: np.ndarray, loader) -> np.ndarray:
         """Bin fixed points once (numpy); returns the order to lay them out in."""
         c = np.floor((points - np.array(self.lower)) / self.cell_size).astype(int)
         c = np.clip(c, 0, np.array(self.shape) - 1)
         key = c[:, 0] * self.shape[1] + c[:, 1]
         order = np.argsort(key, kind="stable")
         counts = np.bincount(key, minlength=self.cells)
-        self.start.from_numpy(np.concatenate([[0], np.cumsum(counts)]).astype(np.int32))
+        loader.put(self.start, np.concatenate([[0], np.cumsum(counts)]))
         return order

@@ -94,7 +94,7 @@ class FluidParticles:
     """Moving particles, reordered by cell every step. `pid` follows each particle."""
     rebuilt_each_step = ("inverse_rho", "p")   # the step sets them before any pass reads them
 
-    def __init__(self, position, mass, density, terms: TermSet):
+    def __init__(self, position, mass, density, terms: TermSet, loader):
         n = len(position)
         self.terms = terms
         self.n = n
@@ -130,10 +130,8 @@ class FluidParticles:
         if terms.turbulence:
             self.R = ti.Matrix.field(DIM, DIM, float, n)
             self.nu_t = ti.field(float, n)
-        self.x.from_numpy(real_array(position))
-        self.rho.from_numpy(real_array(density))
-        self.mass.from_numpy(real_array(mass))
-        self.pid.from_numpy(np.arange(n, dtype=np.int32))
+        for field, values in ((self.x, position), (self.rho, density), (self.mass, mass), (self.pid, np.arange(n))):
+            loader.put(field, values)
 
     @ti.func
     def volume(self, j):

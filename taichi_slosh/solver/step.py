@@ -24,6 +24,7 @@ from .frame import Frame, make_frame
 from .geometry import FluidLayout
 from .grid import CellGrid
 from .kernel import DIM
+from .loading import FieldLoader
 from .loops import LIGHT_BLOCK, Phase, PhasedLoop
 from .pairs import Neighbours
 from .particles import FluidParticles, TermSet
@@ -89,9 +90,11 @@ class Solver:
         self.wall_grid = CellGrid(lower, upper, self.support, len(layout.position))
         c2 = sound_speed**2
         rho = self.rho0 * (1.0 + case.fluid.gravity * (fluid.surface - fluid.position[:, 1]) / c2)
-        self.fluid = FluidParticles(fluid.position, fluid.mass, rho, self.terms)
-        self.walls = CoupledWalls(case, layout, self.wall_grid.bin_static(layout.position), self.fluid,
-                                  self.terms, sound_speed, tuple(float(v) for v in case.motion.centre))
+        loader = FieldLoader()
+        self.fluid = FluidParticles(fluid.position, fluid.mass, rho, self.terms, loader)
+        self.walls = CoupledWalls(case, layout, self.wall_grid.bin_static(layout.position, loader), self.fluid,
+                                  self.terms, sound_speed, tuple(float(v) for v in case.motion.centre), loader)
+        loader.load()
         self.pairs = Neighbours(self.fluid, self.fluid_grid, self.walls, self.wall_grid, self.support, n.dx)
         self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.status)
         self.shepard = ShepardFilter(case, self.fluid, self.walls)

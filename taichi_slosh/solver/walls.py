@@ -25,7 +25,6 @@ from . import terms as physics
 from .frame import rotating_frame_acceleration
 from .geometry import bulk_viscosity, spacing
 from .kernel import DIM, kernel_value
-from .particles import real_array
 
 REPULSIVE, GHOST = 0, 1
 NO_TIP = 1e30
@@ -128,7 +127,7 @@ class CoupledWalls:
     """Repulsive and ghost particles, fixed in the tank frame, laid out by cell once."""
 
     def __init__(self, case: Case, layout: WallLayout, order: np.ndarray, fluid, terms,
-                 sound_speed: float, centre):
+                 sound_speed: float, centre, loader):
         m = len(layout.position)
         self.n = m
         self.terms = terms
@@ -149,17 +148,14 @@ class CoupledWalls:
         self.v = ti.Vector.field(DIM, float, m)
         self.p = ti.field(float, m)
         self.wet = ti.field(float, m)   # Shepard sum of a repulsive particle's fluid neighbours
-        self.x.from_numpy(real_array(layout.position[order]))
-        self.normal.from_numpy(real_array(layout.normal[order]))
-        self.depth.from_numpy(real_array(layout.depth[order]))
-        self.reach.from_numpy(real_array(layout.reach[order]))
-        self.kind.from_numpy(layout.kind[order].astype(np.int32))
-        self.mass.from_numpy(real_array(layout.mass[order]))
+        for field, values in ((self.x, layout.position), (self.normal, layout.normal), (self.depth, layout.depth),
+                              (self.reach, layout.reach), (self.kind, layout.kind), (self.mass, layout.mass)):
+            loader.put(field, values[order])
         self.has_tips = bool((layout.tip < NO_TIP).any())
         if self.has_tips:
             self.tip = ti.field(float, m)
-            self.tip.from_numpy(real_array(layout.tip[order]))
-        self.rho.fill(self.rho0)
+            loader.put(self.tip, layout.tip[order])
+        loader.fill(self.rho, self.rho0)
         self._on_wall = _FluidOnWall(self, fluid, 0.0)
         # before the momentum pass a ghost carries the fluid's bulk-viscous pressure too, as
         # it carries its pressure (zero normal gradient); without it the wall row met the
