@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import functools
+import sys
 import types
 import warnings
 
@@ -42,7 +43,11 @@ def _memoise_front_end() -> None:
     both are memoised here: the IR, the offline cache key and the error messages are
     unchanged, and the warm start falls by a fifth (docs/benchmarks.md). A source file
     edited after its first compile in this process is not re-read (Taichi keeps the kernels
-    compiled from it anyway). Skipped on any other Taichi layout."""
+    compiled from it anyway). And the excerpt is only written for an error's message: Taichi
+    asks for every node's position before it builds the node, for the debug info of its IR,
+    and there the first line (file, line, function) is kept; when a build fails it asks again
+    from within its handler, and gets the excerpt (0.15-0.2 s of a 1.9 s warm start).
+    Skipped on any other Taichi layout."""
     try:
         from taichi.lang import kernel_impl
         from taichi.lang.ast import ast_transformer_utils
@@ -56,6 +61,8 @@ def _memoise_front_end() -> None:
     positions = {}
 
     def get_pos_info(self, node):
+        if sys.exc_info()[0] is None:   # building, not reporting an error (Builder.__call__)
+            return f'File "{self.file}", line {node.lineno + self.lineno_offset}, in {self.func.func.__name__}:\n'
         body = getattr(node, "body", None)
         key = (self.file, self.lineno_offset, self.indent, self.func.func.__name__, type(node).__name__,
                node.lineno, node.end_lineno, node.col_offset, node.end_col_offset,

@@ -24,9 +24,15 @@ def test_memoised_source_positions_are_taichis_own_text():
     nodes = [n for n in ast.walk(tree) if isinstance(n, (ast.stmt, ast.expr))]
     assert len(nodes) > 8
     for node in nodes:
-        first = context.get_pos_info(ctx, node)
-        assert first == position(ctx, node)
-        assert context.get_pos_info(ctx, node) is first   # the second time from the memo
+        full = position(ctx, node)
+        # while building: Taichi's first line (file, line, function), for the IR's debug info
+        assert context.get_pos_info(ctx, node) == full.splitlines(keepends=True)[0]
+        try:
+            raise ValueError("a failed build")
+        except ValueError:   # reporting an error: Taichi's own text, the second time from the memo
+            first = context.get_pos_info(ctx, node)
+            assert first == full
+            assert context.get_pos_info(ctx, node) is first
 
 
 @ti.kernel
