@@ -50,3 +50,20 @@ def test_a_compile_error_still_names_the_file_line_and_source():
     message = str(error.value)
     assert "test_runtime.py" in message
     assert "s += v @ v.transpose()" in message
+
+
+def test_the_field_loader_fills_every_field_exactly_in_one_launch():
+    ensure_taichi()
+    import numpy as np
+    from taichi_slosh.solver.loading import FieldLoader
+    ids, points, level = ti.field(ti.i32, 5), ti.Vector.field(2, float, 3), ti.field(float, 4)
+    loader = FieldLoader()
+    loader.put(ids, [0, 1, -7, 2**31 - 1, 123456789])
+    loader.put(points, [[0.1, -2.5], [1e-300, 3.0], [np.pi, np.e]])
+    loader.fill(level, 1000.25)
+    with pytest.raises(ValueError, match=r"\(3, 2\) values expected"):
+        loader.put(points, np.zeros((2, 3)))
+    loader.load()
+    assert ids.to_numpy().tolist() == [0, 1, -7, 2**31 - 1, 123456789]
+    assert (points.to_numpy() == np.array([[0.1, -2.5], [1e-300, 3.0], [np.pi, np.e]])).all()
+    assert (level.to_numpy() == 1000.25).all()
