@@ -71,6 +71,7 @@ class Checkpointer:
     def write(self, sim) -> None:
         import time
         t0 = time.perf_counter()
+        self.writer.flush(sim)   # results.h5 holds every probe sample the checkpoint counts
         numbers, arrays = sim.state()
         from .output.results import case_to_json
         tmp = self.path + ".tmp"

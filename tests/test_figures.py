@@ -144,18 +144,43 @@ def test_case_record_round_trip(pitch_case):
     assert case.features == pitch_case.features
 
 
-def test_figures_from_a_short_real_run(tmp_path):
+def short_real_run(path, t_end, snapshot_interval, during=None):
+    """A coarse still tank written by ResultsWriter to `path`; during(sim) before it closes."""
     from taichi_slosh.output import results
-    from taichi_slosh.output.figures import plot_results
     case = ts.load_case("hydrostatic")
     case.numerics.dx = 0.05
-    case.numerics.snapshot_interval = 0.01
+    case.numerics.snapshot_interval = snapshot_interval
     sim = ts.Simulation(case)
-    path = tmp_path / "results.h5"
     writer = results.ResultsWriter(str(path), sim)
     sim.listeners.append(writer)
     try:
-        sim.advance_to(0.03)
+        sim.advance_to(t_end)
+        if during is not None:
+            during(sim)
     finally:
         writer.close("finished", sim.stats())
-    check_pngs(plot_results(path, tmp_path), ALL)
+    return sim
+
+
+def test_figures_from_a_short_real_run(tmp_path):
+    from taichi_slosh.output.figures import plot_results
+    short_real_run(tmp_path / "results.h5", 0.03, 0.01)
+    check_pngs(plot_results(tmp_path / "results.h5", tmp_path), ALL)
+
+
+def test_probe_samples_wait_for_their_write_but_none_is_lost(tmp_path, monkeypatch):
+    """Probe samples are written at most every PROBE_WRITE_INTERVAL_S of wall time; close()
+    writes those still waiting, so the file holds every sample the run took."""
+    from taichi_slosh.output import results
+    monkeypatch.setattr(results, "PROBE_WRITE_INTERVAL_S", 1e9)
+    path = tmp_path / "results.h5"
+
+    def first_sample_only(sim):
+        with results.open_results(path) as f:
+            assert len(f["probes/bottom/t"]) == 1
+
+    sim = short_real_run(path, 0.05, 0.0, during=first_sample_only)
+    t, p = sim.probe("bottom")
+    assert len(t) >= 5
+    with h5py.File(path, "r") as f:
+        assert np.array_equal(f["probes/bottom/t"][:], t) and np.array_equal(f["probes/bottom/value"][:], p)

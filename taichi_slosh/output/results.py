@@ -10,7 +10,9 @@ Layout (SI units):
                 tank frame, velocities relative to the tank), status, stats (JSON)
 
 The file is in single-writer / multiple-reader (SWMR) mode while the run writes it: every
-dataset exists from the start and only grows, and each write is flushed. Read it with
+dataset exists from the start and only grows, and each write is flushed. Probe samples are
+written at most every PROBE_WRITE_INTERVAL_S of wall time (and at every snapshot, checkpoint
+and the end): one write and flush per sample cost 1 s of a 17 s run of `surge_t13`. Read it with
 `open_results(path)` (h5py.File(path, "r", swmr=True)); a reader that keeps the file open
 calls `dataset.refresh()` to see new samples. A plain h5py.File(path, "r") only opens a
 run that has closed it (finished, stopped or unstable), not a running or killed one.
@@ -28,6 +30,7 @@ import dataclasses
 import errno
 import json
 import os
+import time
 import warnings
 
 import h5py
@@ -128,6 +131,9 @@ class SpaceReserve:
             self.fd = None
 
 
+PROBE_WRITE_INTERVAL_S = 0.5   # wall seconds a probe sample may wait for its write
+
+
 class ResultsWriter:
     """A Simulation listener: sim.listeners.append(writer).
 
@@ -138,6 +144,8 @@ class ResultsWriter:
         self.path = path
         self.file = None
         self.reserve = None
+        self._probes_written_at = -float("inf")   # time.monotonic() of the last probe write
+        self._sim = None                            # the run it listens to: close() writes its last samples
         try:
             if append:
                 self.file = h5py.File(path, "r+", libver="latest")
@@ -186,6 +194,9 @@ class ResultsWriter:
     def __call__(self, sim, event: str):
         if self.file is None:
             return
+        self._sim = sim
+        if event == "probe" and time.monotonic() - self._probes_written_at < PROBE_WRITE_INTERVAL_S:
+            return   # kept in sim.series; the next write takes every sample since the last
         try:
             self._reserve(sim.solver.fluid.n * BYTES_PER_SNAPSHOT_PARTICLE if event == "snapshot" else 0)
         except OSError as err:
@@ -214,8 +225,14 @@ class ResultsWriter:
         reason = getattr(err, "strerror", None) or err
         raise OutputFailed(f"writing {self.path} failed ({reason}); it keeps what its last flush wrote")
 
+    def flush(self, sim) -> None:
+        """Write the probe samples not yet written, now (before a checkpoint and at the end)."""
+        self._probes_written_at = -float("inf")
+        self(sim, "probe")
+
     def _write(self, sim, event: str):
-        if event == "probe":
+        if event in ("probe", "snapshot"):
+            self._probes_written_at = time.monotonic()
             for name, (t, v) in sim.series.items():
                 grp = self.file["probes"][name]
                 k = self.written[name]
@@ -225,7 +242,7 @@ class ResultsWriter:
                         grp[key].resize((n,))
                         grp[key][k:n] = np.asarray(data[k:n])
                     self.written[name] = n
-        elif event == "snapshot":
+        if event == "snapshot":
             k = len(self.snapshots["t"])
             for name, a in (("t", sim.t), *sim.snapshot_arrays().items()):
                 ds = self.snapshots[name]
@@ -238,9 +255,12 @@ class ResultsWriter:
         return len(self.snapshots["t"])
 
     def close(self, status: str, stats: dict | None = None):
-        """Close the SWMR file, then reopen it to record the status (SWMR writes no attributes)."""
+        """Write the probe samples still waiting, close the SWMR file, then reopen it to record
+        the status (SWMR writes no attributes)."""
         if self.file is None:
             return
+        if self._sim is not None:
+            self.flush(self._sim)
         try:
             self.file.close()
         except (OSError, RuntimeError) as err:
