@@ -129,6 +129,8 @@ def test_state_holds_every_field_that_carries_over(tmp_path):
     numbers, arrays = whole.state()
     series = {name: (list(t), list(v)) for name, (t, v) in whole.series.items()}
     assert {"fluid.x", "fluid.v", "fluid.rho", "fluid.acc", "fluid.pid", "fluid.nu_t", "fluid.L"} <= set(arrays)
+    # what every step sets before reading it stays out, so a checkpoint of an older revision loads
+    assert not {"fluid.inverse_rho", "fluid.p", "walls.inverse_rho", "pairs.gradient_factor"} & set(arrays)
     whole.run()                      # reading the state changed nothing: this is the uninterrupted run
     second = ts.Simulation(case)
     second.restore(numbers, arrays, series)

@@ -125,6 +125,7 @@ WallSums = ti.types.struct(
 @ti.data_oriented
 class CoupledWalls:
     """Repulsive and ghost particles, fixed in the tank frame, laid out by cell once."""
+    rebuilt_each_step = ("inverse_rho",)   # the step's wall values set it before a pass reads it
 
     def __init__(self, case: Case, layout: WallLayout, order: np.ndarray, fluid, terms,
                  sound_speed: float, centre, loader):
