@@ -194,10 +194,8 @@ def run_case(case, args, signals: StopSignals) -> int:
             writer.close("interrupted", sim.stats())
             return EXIT_BAD_INPUT
         except KeyboardInterrupt as stop:
-            writer.flush(sim)
             writer.close("interrupted", sim.stats())
             return exit_code_for(getattr(stop, "signum", 2))
-        writer.flush(sim)
         writer.close("finished", sim.stats())
         return 0
 
@@ -262,7 +260,6 @@ def _run(sim, out, writer, checkpointer, recorder, quiet, signals=None) -> int:
         stats["checkpoints"] = checkpointer.count
         stats["checkpoint_time_s"] = checkpointer.seconds
     try:
-        writer.flush(sim)
         writer.close(status, stats)
     except OutputFailed as err:
         code = report_output_failure(err)

@@ -12,7 +12,8 @@ Layout (SI units):
 The file is in single-writer / multiple-reader (SWMR) mode while the run writes it: every
 dataset exists from the start and only grows, and each write is flushed. Probe samples are
 written at most every PROBE_WRITE_INTERVAL_S of wall time (and at every snapshot, checkpoint
-and the end): one write and flush per sample cost 1 s of a 17 s run of `surge_t13`. Read it with
+and the close): one write and flush per sample cost 0.29 s per simulated second of
+`surge_t13`, 5% of its run. Read it with
 `open_results(path)` (h5py.File(path, "r", swmr=True)); a reader that keeps the file open
 calls `dataset.refresh()` to see new samples. A plain h5py.File(path, "r") only opens a
 run that has closed it (finished, stopped or unstable), not a running or killed one.
@@ -192,11 +193,18 @@ class ResultsWriter:
             _grow(snaps, name, a.shape, a.dtype)
 
     def __call__(self, sim, event: str):
-        if self.file is None:
-            return
         self._sim = sim
         if event == "probe" and time.monotonic() - self._probes_written_at < PROBE_WRITE_INTERVAL_S:
             return   # kept in sim.series; the next write takes every sample since the last
+        self._save(sim, event)
+
+    def flush(self, sim) -> None:
+        """Write the probe samples not yet written, now (a checkpoint counts them)."""
+        self._save(sim, "probe")
+
+    def _save(self, sim, event: str):
+        if self.file is None:
+            return
         try:
             self._reserve(sim.solver.fluid.n * BYTES_PER_SNAPSHOT_PARTICLE if event == "snapshot" else 0)
         except OSError as err:
@@ -224,11 +232,6 @@ class ResultsWriter:
             self.reserve.close()
         reason = getattr(err, "strerror", None) or err
         raise OutputFailed(f"writing {self.path} failed ({reason}); it keeps what its last flush wrote")
-
-    def flush(self, sim) -> None:
-        """Write the probe samples not yet written, now (before a checkpoint and at the end)."""
-        self._probes_written_at = -float("inf")
-        self(sim, "probe")
 
     def _write(self, sim, event: str):
         if event in ("probe", "snapshot"):
