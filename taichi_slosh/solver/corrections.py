@@ -178,4 +178,4 @@ class ShepardFilter:
         for i in range(fl.n):
             self.filtered(i, pairs)
         for i in range(fl.n):
-            fl.rho[i] = fl.rho_s[i]
+            fl.set_density(i, fl.rho_s[i])

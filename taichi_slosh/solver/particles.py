@@ -105,8 +105,9 @@ class FluidParticles:
         self.pid = ti.field(ti.i32, n)
         self.acc = ti.Vector.field(DIM, float, n)
         self.drho = ti.field(float, n)
-        # 1/rho, set by `reorder` and the step's density update: the pair terms multiply by it
-        # instead of dividing per pair (a division costs what a pair's multiplications do)
+        # 1/rho, set with rho (`set_density`: the reorder, the density update, Shepard): the
+        # pair terms multiply by it instead of dividing per pair (a division costs what a
+        # pair's multiplications do)
         self.inverse_rho = ti.field(float, n)
         self.p = ti.field(float, n)   # the pressure the momentum sees, set by the step's density update
         # the drift's output, gathered by `reorder` (rho_s is also the Shepard pass's output)

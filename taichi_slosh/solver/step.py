@@ -160,7 +160,7 @@ class Solver:
     @ti.func
     def _shepard_copy(self, i, args):
         if args.shepard:
-            self.fluid.rho[i] = self.fluid.rho_s[i]
+            self.fluid.set_density(i, self.fluid.rho_s[i])
 
     @ti.func
     def _first_pass(self, i, args):
