@@ -2,11 +2,18 @@
 from __future__ import annotations
 
 import functools
+import os
 import sys
 import types
 import warnings
 
 ARCHS = ("cpu", "cuda", "vulkan", "gpu")
+# Taichi's offline cache holds 100 MB by default and drops its least recently used quarter
+# when it is over. A step kernel is about 1 MB, one per case, resolution and preset, and
+# one run of the test suite writes 60 MB (750 kernels, 43 of them steps), so a case run the
+# day before started cold (5 s, not 1.8 s: docs/benchmarks.md).
+# TI_OFFLINE_CACHE_MAX_SIZE_OF_FILES still overrides it.
+OFFLINE_CACHE_BYTES = 1 << 30
 _config = {"current": None}
 
 
@@ -28,8 +35,10 @@ def init_taichi(precision: str = "f64", arch: str = "cpu") -> None:
     # cfg_optimization: Taichi's store forwarding over a whole offloaded task grows faster than
     # the task, and the step is one task (solver/loops.py, PhasedLoop): with it, the step took
     # 30 s to compile cold, against 8-11 s without, at the same speed (LLVM forwards as much)
+    cache = {} if "TI_OFFLINE_CACHE_MAX_SIZE_OF_FILES" in os.environ else \
+        {"offline_cache_max_size_of_files": OFFLINE_CACHE_BYTES}
     ti.init(arch=getattr(ti, arch), default_fp=ti.f64 if precision == "f64" else ti.f32,
-            offline_cache=True, log_level=ti.WARN, cfg_optimization=False)
+            offline_cache=True, log_level=ti.WARN, cfg_optimization=False, **cache)
     _memoise_front_end()
     _config["current"] = config
 

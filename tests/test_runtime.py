@@ -1,10 +1,21 @@
 """Taichi's front end as the simulator sets it up (runtime.init_taichi)."""
 import ast
+import os
 
 import pytest
 import taichi as ti
 
-from taichi_slosh.runtime import ensure_taichi
+from taichi_slosh.runtime import OFFLINE_CACHE_BYTES, ensure_taichi
+
+
+def test_the_offline_cache_keeps_a_gigabyte_of_kernels():
+    """Taichi's 100 MB default evicted yesterday's step kernels (about 1 MB each)."""
+    ensure_taichi()
+    limit = ti.lang.impl.current_cfg().offline_cache_max_size_of_files
+    if "TI_OFFLINE_CACHE_MAX_SIZE_OF_FILES" in os.environ:
+        assert limit == int(os.environ["TI_OFFLINE_CACHE_MAX_SIZE_OF_FILES"])
+    else:
+        assert limit == OFFLINE_CACHE_BYTES >= 10 * 100 * 1024**2
 
 
 def test_memoised_source_positions_are_taichis_own_text():
