@@ -73,14 +73,21 @@ def test_a_baffle_side_is_seen_only_through_the_face_below_its_top():
 
 @ti.data_oriented
 class _Visits:
-    """Three phases over n items; each phase reads what the one before wrote, at other items."""
+    """Three phases over n items; each phase reads what the one before wrote, at other items.
+    Between them, one body in two phases with different params (compiled in once)."""
 
     def __init__(self, n, loop_of):
         from taichi_slosh.solver.loops import LIGHT_BLOCK, Phase
         self.n = n
-        self.first, self.second, self.third = (ti.field(ti.i32, max(n, 1)) for _ in range(3))
-        self.phases = (Phase(self._first, n), Phase(self._second, n, LIGHT_BLOCK), Phase(self._third, 1, serial=True))
+        self.first, self.second, self.third, self.shared = (ti.field(ti.i32, max(n, 1)) for _ in range(4))
+        self.phases = (Phase(self._first, n), Phase(self._shared, n, param=1), Phase(self._shared, n, param=10),
+                       Phase(self._second, n, LIGHT_BLOCK), Phase(self._third, 1, serial=True))
         self.loop = loop_of(len(self.phases))
+
+    @ti.func
+    def _shared(self, i, arg, param):
+        # param 1 sets 1; param 10 then makes 10 * 1 + 10 = 20 (1 if they ran the other way round)
+        self.shared[i] = 10 * (self.shared[i] % 10) * (param // 10) + param
 
     @ti.func
     def _first(self, i, arg):
@@ -103,14 +110,17 @@ class _Visits:
 
 
 def test_the_phased_loop_runs_every_item_once_and_the_phases_in_order():
-    from taichi_slosh.solver.loops import BLOCK, LIGHT_BLOCK, PhasedLoop
+    from taichi_slosh.solver.loops import BLOCK, LIGHT_BLOCK, PhasedLoop, shared_code
     for threads in (2, 3):
         for n in (0, 1, BLOCK + 1, LIGHT_BLOCK * 11 + 1):
             visits = _Visits(n, lambda phases: PhasedLoop(cpu=True, threads=threads, phases=phases))
             assert visits.loop.workers == threads
+            distinct, which, params = shared_code(visits.phases)
+            assert len(distinct) == 4 and which == (0, 1, 1, 2, 3) and params == (0, 1, 10, 0, 0)
             for run in range(3):   # the counters start again at every launch
                 visits.run(1)
                 assert (visits.first.to_numpy()[:n] == run + 1).all(), (threads, n)
+                assert (visits.shared.to_numpy()[:n] == 20).all(), (threads, n)
                 assert (visits.second.to_numpy()[:n] == run + 2).all(), (threads, n)
                 assert visits.third[0] == n * (run + 2), (threads, n)
 

@@ -10,6 +10,7 @@ of each phase shared between the threads as they go (docs/benchmarks.md, "Speed,
 """
 
 from dataclasses import dataclass
+from typing import Optional
 
 import taichi as ti
 
@@ -27,15 +28,37 @@ PAD = 16                    # i32 slots per counter: one 64-byte cache line each
 class Phase:
     """One loop of the step: body(i, arg) for i in [0, count). Each i must be independent of
     the others in the same phase; a phase sees everything the earlier phases wrote. serial:
-    one worker runs the whole phase (the sort's scan and scatter)."""
+    one worker runs the whole phase (the sort's scan and scatter). param: the body is
+    body(i, arg, param); on the CPU's workers, phases with the same body, count, block and
+    serial (the step's four wall updates) share one compiled copy of it."""
     body: object
     count: int
     block: int = BLOCK
     serial: bool = False
+    param: Optional[int] = None
 
     @property
     def blocks(self) -> int:
         return 1 if self.serial else (self.count + self.block - 1) // self.block
+
+    @property
+    def takes_param(self) -> bool:
+        return self.param is not None
+
+    @property
+    def code(self) -> tuple:
+        """What the compiled loop depends on, all but the param."""
+        return (self.body, self.count, self.block, self.serial, self.takes_param)
+
+
+def shared_code(phases) -> tuple:
+    """(the distinct phases, each phase's index among them, each phase's param)."""
+    codes = []
+    for phase in phases:
+        if phase.code not in codes:
+            codes.append(phase.code)
+    distinct = tuple(next(p for p in phases if p.code == code) for code in codes)
+    return distinct, tuple(codes.index(p.code) for p in phases), tuple(p.param or 0 for p in phases)
 
 
 @ti.data_oriented
@@ -51,16 +74,26 @@ class PhasedLoop:
     keeps them apart. With more, they take the next block from that count. No worker ever
     waits for one that has not started, so no order of scheduling can deadlock; and which
     thread computes an item does not change what it computes (no sum crosses items), so the
-    results are the plain loops', bit for bit. Elsewhere (GPUs, one thread) each phase is its
-    own top-level loop, serial where the phase is."""
+    results are the plain loops', bit for bit. The workers go through the phases in a loop of
+    their own, so a body that several phases share is compiled in once: the four wall updates'
+    copies cost 0.2-0.3 s of a warm start (docs/benchmarks.md). Elsewhere (GPUs, one thread)
+    each phase is its own top-level loop, serial where the phase is. Both read a phase's param
+    from a field that the launch writes first, so both compile the same arithmetic (a param
+    folded in as a constant let LLVM fuse other multiply-adds, 1e-15 m apart after 0.1 s)."""
 
     def __init__(self, cpu: bool, threads: int, phases: int):
         self.workers = threads if cpu and threads > 1 else 0
         self.taken = ti.field(ti.i32, max(phases, 1) * PAD)
         self.done = ti.field(ti.i32, max(phases, 1) * PAD)
+        self.code_of = ti.field(ti.i32, max(phases, 1))    # the phase's index among the distinct ones
+        self.param_of = ti.field(ti.i32, max(phases, 1))
 
     @ti.func
     def run(self, phases: ti.template(), arg):
+        distinct, which, params = ti.static(shared_code(phases))
+        for k in ti.static(range(len(phases))):
+            self.code_of[k] = which[k]
+            self.param_of[k] = params[k]
         if ti.static(self.workers):
             for k in ti.static(range(len(phases))):
                 self.taken[k * PAD] = 0
@@ -68,16 +101,26 @@ class PhasedLoop:
             for w in range(self.workers * TAICHI_CPU_MIN_CHUNK):
                 if w % TAICHI_CPU_MIN_CHUNK == 0:
                     worker = w // TAICHI_CPU_MIN_CHUNK
-                    for k in ti.static(range(len(phases))):
-                        self._share(phases[k], k * PAD, worker, arg)
+                    for k in range(ti.static(len(phases))):
+                        code, param = self.code_of[k], self.param_of[k]
+                        for d in ti.static(range(len(distinct))):
+                            if code == d:
+                                self._share(distinct[d], k * PAD, worker, arg, param)
         else:
             for k in ti.static(range(len(phases))):
                 ti.loop_config(serialize=phases[k].serial)
                 for i in range(phases[k].count):
-                    phases[k].body(i, arg)
+                    self._body(phases[k], i, arg, self.param_of[k])
 
     @ti.func
-    def _share(self, phase: ti.template(), slot: ti.template(), worker, arg):
+    def _body(self, phase: ti.template(), i, arg, param):
+        if ti.static(phase.takes_param):
+            phase.body(i, arg, param)
+        else:
+            phase.body(i, arg)
+
+    @ti.func
+    def _share(self, phase: ti.template(), slot, worker, arg, param):
         blocks = ti.static(phase.blocks)
         size = ti.static(phase.count if phase.serial else phase.block)
         mine = 0
@@ -89,7 +132,7 @@ class PhasedLoop:
                 block = mine if worker == 0 else blocks - 1 - mine
             mine += 1
             for i in range(block * size, ti.min(phase.count, (block + 1) * size)):
-                phase.body(i, arg)
+                self._body(phase, i, arg, param)
         ti.atomic_add(self.done[slot], mine)
         while ti.atomic_add(self.done[slot], 0) < blocks:   # an atomic: read anew each time
             pass

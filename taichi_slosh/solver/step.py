@@ -58,14 +58,15 @@ class _GradientsAndContinuity:
 
 @ti.data_oriented
 class _WallValues:
-    """The phase that updates one kind of virtual particle (walls.update)."""
+    """The phases that update the virtual particles (walls.update), one kind at a time:
+    param = ghost + 2 for_momentum."""
 
-    def __init__(self, walls, pairs, ghost: bool, for_momentum: bool):
-        self.walls, self.pairs, self.ghost, self.for_momentum = walls, pairs, ghost, for_momentum
+    def __init__(self, walls, pairs):
+        self.walls, self.pairs = walls, pairs
 
     @ti.func
-    def body(self, b, args):
-        self.walls.update(b, self.pairs, args.frame, self.ghost, self.for_momentum)
+    def body(self, b, args, param):
+        self.walls.update(b, self.pairs, args.frame, param % 2, param // 2)
 
 
 @ti.data_oriented
@@ -100,6 +101,7 @@ class Solver:
         self.shepard = ShepardFilter(case, self.fluid, self.walls)
         self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, sound_speed)
         self.first_pass = _GradientsAndContinuity(self.corrections, self.rates.continuity)
+        self.wall_values = _WallValues(self.walls, self.pairs)
         self.phases = self._phases()
         config = ti.lang.impl.current_cfg()
         self.loop = PhasedLoop(config.arch == ti.cpu, config.cpu_max_num_threads, len(self.phases))
@@ -120,8 +122,8 @@ class Solver:
 
     def _wall_values(self, for_momentum: bool) -> list:
         """Repulsive particles from the fluid, then ghosts (which read the wet repulsive ones)."""
-        kinds = (False, True) if self.terms.ghost_layers else (False,)
-        return [Phase(_WallValues(self.walls, self.pairs, ghost, for_momentum).body, self.walls.n) for ghost in kinds]
+        kinds = (0, 1) if self.terms.ghost_layers else (0,)
+        return [Phase(self.wall_values.body, self.walls.n, param=ghost + 2 * for_momentum) for ghost in kinds]
 
     @ti.kernel
     def advance(self, dt: float, gx: float, gy: float, angular_velocity: float, angular_acceleration: float,

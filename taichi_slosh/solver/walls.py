@@ -119,6 +119,7 @@ WallSums = ti.types.struct(
     rhs=ti.types.matrix(3, 3, float),      # sum V W P q^T, q = (scalar, v_x, v_y)
     body_force=ti.types.vector(DIM, float),  # at the virtual particle, for the Adami term
     low=float, high=float,                 # MLS: the range of the scalar seen, for its bound
+    bulk=ti.i32,                           # whether the fluid's bulk-viscous pressure is carried
 )
 
 
@@ -157,12 +158,10 @@ class CoupledWalls:
             self.tip = ti.field(float, m)
             loader.put(self.tip, layout.tip[order])
         loader.fill(self.rho, self.rho0)
-        self._on_wall = _FluidOnWall(self, fluid, 0.0)
         # before the momentum pass a ghost carries the fluid's bulk-viscous pressure too, as
         # it carries its pressure (zero normal gradient); without it the wall row met the
         # fluid's zeta drho with none and the released column's ringing was not damped
-        zeta = bulk_viscosity(case, sound_speed)
-        self._on_wall_for_momentum = _FluidOnWall(self, fluid, zeta) if zeta > 0 else self._on_wall
+        self._on_wall = _FluidOnWall(self, fluid, bulk_viscosity(case, sound_speed))
 
     # ---------------------------------------------------------------- visibility
     @ti.func
@@ -201,24 +200,26 @@ class CoupledWalls:
 
     # ---------------------------------------------------------------- values, Eq. (29)-(30)
     @ti.func
-    def update(self, b, pairs: ti.template(), frame, ghost: ti.template(), for_momentum: ti.template()):
-        """Virtual particle b's values if it is a repulsive particle (ghost=False), or a ghost
-        (ghost=True): the step updates every repulsive particle from the fluid first, then the
-        ghosts from the fluid and the wet repulsive particles behind the same face."""
-        task = self._on_wall_for_momentum if ti.static(for_momentum) else self._on_wall
-        if self.kind[b] == (GHOST if ti.static(ghost) else REPULSIVE):
-            self._interpolate(pairs, frame, b, ghost, task)
+    def update(self, b, pairs: ti.template(), frame, ghost, for_momentum):
+        """Virtual particle b's values if it is a repulsive particle (ghost = 0), or a ghost
+        (ghost = 1): the step updates every repulsive particle from the fluid first, then the
+        ghosts from the fluid and the wet repulsive particles behind the same face. Before the
+        momentum pass (for_momentum = 1) they carry the bulk-viscous pressure too. Both are
+        runtime values, so the four updates of a step compile to one copy of this."""
+        if self.kind[b] == ti.select(ghost, GHOST, REPULSIVE):
+            self._interpolate(pairs, frame, b, ghost, for_momentum)
 
     @ti.func
-    def _interpolate(self, pairs: ti.template(), frame, b, ghost: ti.template(), task: ti.template()):
+    def _interpolate(self, pairs: ti.template(), frame, b, ghost, for_momentum):
         xb = self.x[b]
+        task = self._on_wall
         sums = WallSums(moment=ti.Matrix.zero(float, 3, 3), rhs=ti.Matrix.zero(float, 3, 3),
-                        body_force=frame.gravity, low=1e300, high=-1e300)
+                        body_force=frame.gravity, low=1e300, high=-1e300, bulk=for_momentum)
         if ti.static(self.terms.rotation):
             sums.body_force = rotating_frame_acceleration(xb, ti.Vector.zero(float, DIM),
                                                           ti.Vector(self.centre), frame)
         pairs.each_fluid(b, xb, task, sums)
-        if ti.static(ghost):
+        if ghost:
             pairs.each_virtual(b, xb, task, sums, False)
         else:
             self.wet[b] = sums.moment[0, 0]
@@ -290,7 +291,7 @@ class _FluidOnWall:
     def __init__(self, walls: CoupledWalls, fluid, zeta: float):
         self.walls = walls
         self.fluid_set = fluid
-        self.zeta = zeta   # the bulk viscosity whose pressure zeta drho/dt is carried; 0: none
+        self.zeta = zeta   # the bulk viscosity whose pressure zeta drho/dt is carried (sums.bulk); 0: none
 
     @ti.func
     def fluid(self, b, j, x_bj, r2, sums: ti.template()):
@@ -300,10 +301,11 @@ class _FluidOnWall:
             wv = kernel_value(ti.sqrt(r2), w.h) * fl.mass[j] / rho_j
             scalar = w.carried(rho_j, x_bj, sums.body_force)
             if ti.static(self.zeta > 0):
-                bulk = self.zeta * fl.drho[j]
-                if ti.static(not w.terms.wall_hydrostatic):
-                    bulk /= w.c2   # the density that carries that pressure
-                scalar += bulk
+                if sums.bulk:
+                    bulk = self.zeta * fl.drho[j]
+                    if ti.static(not w.terms.wall_hydrostatic):
+                        bulk /= w.c2   # the density that carries that pressure
+                    scalar += bulk
             w.accumulate(sums, wv, -x_bj, scalar, fl.v[j])
 
     @ti.func
