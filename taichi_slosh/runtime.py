@@ -81,19 +81,61 @@ def _memoise_front_end() -> None:
             info = positions[key] = position(self, node)
         return info
 
-    lines = functools.lru_cache(maxsize=None)(kernel_impl.getsourcelines)
+    lines = functools.lru_cache(maxsize=None)(_source_lines_from_file_ast(kernel_impl.getsourcelines))
 
     def source_lines(function):
         src, start = lines(function)
         return list(src), start   # a copy: the caller rewrites its lines
 
+    taichis_source_file = kernel_impl.getsourcefile
+
+    @functools.lru_cache(maxsize=None)
+    def source_file(function):
+        path = getattr(getattr(function, "__code__", None), "co_filename", "")
+        return path if path.endswith(".py") and os.path.isfile(path) else taichis_source_file(function)
+
     context.get_pos_info = get_pos_info
     context.taichi_get_pos_info = position
-    kernel_impl.getsourcefile = functools.lru_cache(maxsize=None)(kernel_impl.getsourcefile)
+    kernel_impl.getsourcefile = source_file
     kernel_impl.getsourcelines = source_lines
     kernel_impl.textwrap = types.SimpleNamespace(fill=functools.lru_cache(maxsize=None)(kernel_impl.textwrap.fill),
                                                  dedent=functools.lru_cache(maxsize=None)(kernel_impl.textwrap.dedent))
     context._memoised = True
+
+
+@functools.lru_cache(maxsize=None)
+def _function_blocks(path: str) -> tuple:
+    """A source file's lines, and for each function in it the (first, last) line of its
+    source, decorators included, keyed by the first: one parse per file."""
+    import ast
+    import linecache
+    lines = linecache.getlines(path)
+    blocks = {}
+    for node in ast.walk(ast.parse("".join(lines))):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            first = min([node.lineno] + [d.lineno for d in node.decorator_list])
+            blocks[first] = (first, node.end_lineno)
+    return lines, blocks
+
+
+def _source_lines_from_file_ast(fallback):
+    """inspect.getsourcelines for a function defined in a .py file, from the file's AST:
+    inspect tokenizes the file up to each function (0.06 s of a warm start for the step's
+    100 functions) and searches every module for it (0.05 s). The lines are inspect's less
+    any comment lines after the last statement. Anything else goes to `fallback`."""
+    def source_lines(function):
+        code = getattr(function, "__code__", None)
+        path = getattr(code, "co_filename", "")
+        if path.endswith(".py") and os.path.isfile(path):
+            try:
+                lines, blocks = _function_blocks(path)
+            except (OSError, SyntaxError, ValueError):
+                blocks = {}
+            block = blocks.get(code.co_firstlineno)
+            if block is not None:
+                return lines[block[0] - 1:block[1]], block[0]
+        return fallback(function)
+    return source_lines
 
 
 def ensure_taichi(precision: str = "f64") -> None:

@@ -8,6 +8,40 @@ import taichi as ti
 from taichi_slosh.runtime import OFFLINE_CACHE_BYTES, ensure_taichi
 
 
+def test_source_lines_from_the_file_ast_are_inspects_for_every_solver_function():
+    """Every function and method of the package, decorated or not, nested classes included:
+    the same first line and the same lines, less inspect's trailing comment lines."""
+    import importlib
+    import inspect
+    import pkgutil
+
+    import taichi_slosh
+    from taichi_slosh.runtime import _source_lines_from_file_ast
+
+    def unwrapped(f):
+        f = getattr(f, "__func__", f)
+        return getattr(getattr(f, "func", None), "func", None) or getattr(f, "__wrapped__", None) or f
+
+    fast = _source_lines_from_file_ast(lambda f: None)
+    checked = 0
+    for info in pkgutil.walk_packages(taichi_slosh.__path__, "taichi_slosh."):
+        if info.name.endswith("__main__"):
+            continue
+        module = importlib.import_module(info.name)
+        owners = [module] + [c for c in vars(module).values() if inspect.isclass(c) and c.__module__ == info.name]
+        for owner in owners:
+            for value in vars(owner).values():
+                f = unwrapped(value)
+                if not inspect.isfunction(f) or f.__module__ != info.name or f.__code__.co_filename != module.__file__:
+                    continue   # not from this file (a dataclass's generated methods)
+                lines, start = inspect.getsourcelines(f)
+                while lines[-1].strip().startswith("#") or not lines[-1].strip():
+                    lines = lines[:-1]
+                assert fast(f) == (lines, start), f.__qualname__
+                checked += 1
+    assert checked > 300, checked
+
+
 def test_the_offline_cache_keeps_a_gigabyte_of_kernels():
     """Taichi's 100 MB default evicted yesterday's step kernels (about 1 MB each)."""
     ensure_taichi()
