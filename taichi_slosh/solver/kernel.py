@@ -35,10 +35,16 @@ def kernel_derivative(r, h):
 
 
 @ti.func
+def softened_square(r2, h):
+    """r^2 + 0.01 h^2: the diffusion's, the viscosities' and the Laplacian's r^2, kept
+    above zero at r = 0."""
+    return r2 + SOFTENING * h * h
+
+
+@ti.func
 def softened_inverse_square(r2, h):
-    """1 / (r^2 + 0.01 h^2): the diffusion's, the viscosities' and the Laplacian's 1/r^2,
-    kept finite at r = 0."""
-    return 1.0 / (r2 + SOFTENING * h * h)
+    """1 / softened_square(r2, h)."""
+    return 1.0 / softened_square(r2, h)
 
 
 @ti.func
@@ -46,7 +52,7 @@ def gradient_factor_and_softened(r2, h):
     """dW/dr / r and softened_inverse_square(r2, h) of a pair from one division,
     1 / (r (r^2 + eta^2)): a division costs as much as the rest of a pair's kernel."""
     r = ti.sqrt(r2)
-    softened_r2 = r2 + SOFTENING * h * h
+    softened_r2 = softened_square(r2, h)
     d = 1.0 / (r * softened_r2)
     return kernel_derivative(r, h) * softened_r2 * d, r * d
 

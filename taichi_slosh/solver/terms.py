@@ -10,7 +10,7 @@ as the rest of its arithmetic. Equation numbers are those of Shao et al. (2012).
 import taichi as ti
 
 from .. import eos
-from .kernel import DIM, SOFTENING
+from .kernel import DIM, softened_square
 
 # the equation of state, compiled from its one (numpy-shared) definition
 gauge_pressure = ti.func(eos.gauge_pressure)
@@ -40,7 +40,7 @@ def reverse_pressure_acceleration(m_j, p_i, inverse_rho_i, p_j, inverse_rho_j, c
 def viscous_reciprocal(rho_i, rho_j, r2, h):
     """1 / ((rho_i + rho_j)(r^2 + 0.01 h^2)), the one division of the laminar and the
     artificial viscosity of a pair."""
-    return 1.0 / ((rho_i + rho_j) * (r2 + SOFTENING * h * h))
+    return 1.0 / ((rho_i + rho_j) * softened_square(r2, h))
 
 
 @ti.func
