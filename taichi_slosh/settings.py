@@ -14,6 +14,12 @@ from typing import Any, Optional
 
 from .probe_kinds import KINDS
 
+KERNELS = ("wendland_c2", "cubic_spline")   # features.kernel (solver/kernel.py)
+# h / dx where numerics.h_factor is not set: the Wendland kernel's weight lies nearer its centre
+# than the cubic spline's, and at 1.3 dx it made the free mode 3.3% fast at 10 particles across
+# the depth (1.5 dx: 0.5%; docs/benchmarks.md, "Eleventh round")
+KERNEL_H_FACTOR = {"wendland_c2": 1.5, "cubic_spline": 1.3}
+
 
 class CaseError(ValueError):
     """A case or option is out of range. The message names the field and the allowed range."""
@@ -140,7 +146,7 @@ class Fluid:
 class Numerics:
     dx: float = 0.01                 # initial particle spacing, m
     t_end: float = 1.0               # s
-    h_factor: float = 1.3            # smoothing length h = h_factor dx
+    h_factor: Optional[float] = None  # smoothing length h = h_factor dx; None: the kernel's own (KERNEL_H_FACTOR)
     cfl: float = 0.4                 # dt <= cfl h / (c + |v|max); 0.25 before: same errors on every
                                      # accuracy bench and registry case, 1.6x the steps (benchmarks.md)
     force_factor: float = 0.25       # dt <= force_factor sqrt(h / |a|max)
@@ -160,6 +166,7 @@ class Features:
     """Which terms compile in. Presets set these; case files and --set override them. The
     defaults are those of DEFAULT_PRESET."""
     preset: str = "consistent"
+    kernel: str = "wendland_c2"        # the smoothing kernel, support 2h: "wendland_c2" | "cubic_spline" (solver/kernel.py)
     boundary: str = "coupled"          # "coupled" (repulsive + ghost, Eq. 25-30) | "repulsive"
     interpolation: str = "shepard"     # virtual-particle values: "shepard" | "mls"
     wall_hydrostatic: bool = True      # body-force term in the ghost pressure (Adami 2012)
@@ -202,7 +209,7 @@ class Features:
 
 
 # the switches that tell the schemes apart; every preset sets all of them
-_PAPER_WALLS = dict(boundary="coupled", continuity_walls="mirrored", reverse_kgc=False,
+_PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", reverse_kgc=False,
                     density_diffusion_form="hydrostatic", wall_dissipation="full", bulk_viscosity=0.0)
 PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
@@ -210,15 +217,17 @@ PRESETS: dict[str, dict[str, Any]] = {
     # delta-SPH term, and Monaghan's alpha = 0.05 against the particle noise the correction
     # alone lets grow (docs/benchmarks.md, "A consistent default"); alpha without its
     # friction along the walls (slip), which halves the wave damping, and a bulk viscosity
-    # for the fill's acoustic mode, which that friction used to damp ("Seventh round")
-    "consistent": dict(boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
+    # for the fill's acoustic mode, which that friction used to damp ("Seventh round"); the
+    # Wendland kernel at h = 1.5 dx, which keeps the lattice in order: the still tank 2-5 times
+    # quieter and the free-mode period within 0.5% from n = 10 ("Eleventh round")
+    "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                        density_diffusion_form="renormalised", artificial_viscosity=0.05, wall_dissipation="slip",
                        bulk_viscosity=1.5),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
-    "low_dissipation": dict(boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
+    "low_dissipation": dict(kernel="cubic_spline", boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                             kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
                             wall_dissipation="full", bulk_viscosity=0.0),
@@ -252,6 +261,12 @@ class Case:
     def fluid_area(self) -> float:
         """m^2 of liquid in the still fill (the blocks' sum)."""
         return sum(b.height * (block_x_max(b, self.tank) - b.x_min) for b in self.fluid_blocks)
+
+    @property
+    def h_factor(self) -> float:
+        """h / dx: numerics.h_factor, or the kernel's own where it is not set."""
+        h = self.numerics.h_factor
+        return KERNEL_H_FACTOR.get(self.features.kernel, 1.3) if h is None else h
 
     @property
     def still_level(self) -> float:
@@ -619,7 +634,7 @@ def _validate_harmonic(h: Harmonic, where: str, key: str, L: float) -> None:
 def estimate_particles(case: Case) -> int:
     dx = case.numerics.dx
     fluid = case.fluid_area / dx**2
-    rows = wall_rows(case.numerics.h_factor)
+    rows = wall_rows(case.h_factor)
     perimeter = 2 * (case.tank.length + case.tank.height) + sum(2 * b.height for b in case.baffles)
     return int(fluid + 2 * perimeter / dx * rows)
 
@@ -649,7 +664,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _positive(n.dx, "numerics.dx", "m")
     _check(n.dx >= MIN_DX, f"numerics.dx: must be at least {MIN_DX:g} m, got {n.dx!r}")
     _positive(n.t_end, "numerics.t_end", "s")
-    _fraction_range(n.h_factor, "numerics.h_factor", 1.0, 2.0)
+    if n.h_factor is not None:
+        _fraction_range(n.h_factor, "numerics.h_factor", 1.0, 2.0)
     _fraction_range(n.cfl, "numerics.cfl", 0.01, 1.0)
     _fraction_range(n.force_factor, "numerics.force_factor", 0.01, 1.0)
     _fraction_range(n.viscous_factor, "numerics.viscous_factor", 0.01, 1.0)
@@ -724,6 +740,7 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _check(isinstance(f.density_correction_interval, int) and not isinstance(f.density_correction_interval, bool)
            and 0 <= f.density_correction_interval <= 100000,
            f"features.density_correction_interval: must be an integer in [0, 100000] steps, got {f.density_correction_interval!r}")
+    _check(f.kernel in KERNELS, f"features.kernel: must be one of {', '.join(KERNELS)}, got {f.kernel!r}")
     _fraction_range(f.kgc_min_det, "features.kgc_min_det", 0.0, 1.0)
     _fraction_range(f.kgc_min_support, "features.kgc_min_support", 0.0, 2.0)
     _fraction_range(f.kgc_blend, "features.kgc_blend", 0.0, 1.0)

@@ -64,7 +64,7 @@ class Simulation:
         from .solver.step import Solver
 
         self.sound_speed = cfl_sound_speed(case)
-        self.solver = Solver(case, place_fluid(case), self.sound_speed)
+        self.solver = Solver(case, place_fluid(case, self.sound_speed), self.sound_speed)
         self.diagnostics = Diagnostics(self.solver)
         self.probes = ProbeSet(case, self.solver) if case.probes else None
         self.t = 0.0
@@ -273,10 +273,10 @@ class Simulation:
         return m @ self.solver.fluid.x.to_numpy() / m.sum()
 
     def density_consistency(self) -> dict:
-        """How far the densities have left the spacing: |sum_j m_j W_ij / rho_i - 1| over the
-        particles with a complete support (walls included, no free surface within 2h). A
-        continuity that tracks the particles keeps it at the lattice's 1e-4; particles packing
-        at a constant density raise it."""
+        """How far the densities have left the spacing: |sum_j m_j W_ij / (rho_i S) - 1| over the
+        particles with a complete support (walls included, no free surface within 2h), S the
+        kernel's own sum on the start lattice (kernel.lattice_sum). A continuity that tracks the
+        particles keeps it near 1e-4; particles packing at a constant density raise it."""
         error, full = self.diagnostics.density_consistency()
         e = np.abs(error[full])
         if len(e) == 0:

@@ -18,6 +18,16 @@ def disorder(sim, seed, amplitude=0.2):
     sim.refresh()
 
 
+def uniform_lattice(sim):
+    """Equal densities on the uncompressed lattice (the start compresses it as the hydrostatic
+    densities are, geometry.place_fluid): equal volumes that tile the spacing, a relaxed lattice."""
+    from taichi_slosh.solver.geometry import place_fluid
+    lattice = place_fluid(sim.case).position
+    sim.solver.fluid.x.from_numpy(lattice[sim.solver.fluid.pid.to_numpy()])
+    sim.solver.fluid.rho.fill(1000.0)
+    sim.refresh()
+
+
 def interior(sim, margin):
     x = sim.solver.fluid.x.to_numpy()
     L, H = sim.case.tank.length, sim.case.fluid_blocks[0].height
@@ -27,10 +37,16 @@ def interior(sim, margin):
 def test_density_consistency_of_the_initial_lattice():
     sim = ts.Simulation(hydrostatic_case(dx=0.02, t_end=0.01))
     error, full = sim.diagnostics.density_consistency()
-    rho = sim.solver.fluid.rho.to_numpy()
     y = sim.solver.fluid.x.to_numpy()[:, 1]
-    # the lattice carries rho0 per unit area, the densities the hydrostatic compression
-    np.testing.assert_allclose(error[full], LATTICE_SUM * 1000.0 / rho[full] - 1, atol=2e-4)
+    # the start is compressed as the densities are (geometry.place_fluid): on the uniform lattice
+    # the error was LATTICE_SUM rho0 / rho - 1, down to -0.5% at the bottom. Within 2h of a wall it
+    # is up to 0.24% now: the virtual rows keep the uncompressed spacing
+    x = sim.solver.fluid.x.to_numpy()
+    h = sim.solver.h
+    inner = full & (x[:, 0] > 2 * h) & (x[:, 0] < 0.6 - 2 * h) & (x[:, 1] > 2 * h)
+    assert inner.sum() > 150 and np.abs(error[inner]).max() < 1e-4
+    assert np.abs(error[full]).max() < 3e-3
+    assert np.abs(sim.solver.kernel.lattice_sum(0.02) - LATTICE_SUM) < 1e-5
     assert not full[y > 0.3 - 0.02].any()               # the surface rows: no complete support
     assert full[y < 0.3 - 2.6 * 0.02 - 0.02].all()      # 2h below them and down to the walls: complete
     c = sim.density_consistency()
@@ -39,8 +55,7 @@ def test_density_consistency_of_the_initial_lattice():
 
 def test_reverse_kgc_pressure_gradient_is_exact_on_a_lattice():
     sim = ts.Simulation(hydrostatic_case(preset="delta", dx=0.02, t_end=0.01, reverse_kgc=True))
-    sim.solver.fluid.rho.fill(1000.0)      # equal volumes: a relaxed lattice
-    sim.refresh()
+    uniform_lattice(sim)
     n = sim.solver.fluid.n
     out = ti.Vector.field(2, float, n)
     a, b = 1500.0, np.array([40.0, -9810.0])
@@ -134,10 +149,11 @@ def _still_lattice(**settings):
     viscosity: what acts on the velocity is the dissipation alone (the bulk viscosity only
     where a test asks for it)."""
     settings.setdefault("bulk_viscosity", 0.0)
+    settings.setdefault("h_factor", 1.3)   # the default's 1.5 dx leaves too few complete supports in this tank
     case = hydrostatic_case(preset="consistent", dx=0.02, t_end=0.01, **settings)
     case.fluid.viscosity = 0.0
     sim = ts.Simulation(case)
-    sim.solver.fluid.rho.fill(1000.0)
+    uniform_lattice(sim)
     return sim
 
 
@@ -239,7 +255,9 @@ def test_riemann_limiter_dissipates_slow_noise_at_third_order():
 
 
 def test_hyperviscosity_leaves_a_linear_flow_alone_and_damps_noise_as_k_to_the_fourth():
-    sim = _still_lattice(artificial_viscosity=0.0, hyperviscosity=0.01)
+    # low_dissipation's kernel: the Wendland kernel at 1.3 dx has det M = 0.95 on the lattice, and
+    # disorder takes some particles below the blend's 0.9, where the linear part is no longer exact
+    sim = _still_lattice(artificial_viscosity=0.0, hyperviscosity=0.01, kernel="cubic_spline")
     disorder(sim, seed=3, amplitude=0.1)
     x = _by_particle(sim, sim.solver.fluid.x)
     m = _by_particle(sim, sim.solver.fluid.mass)

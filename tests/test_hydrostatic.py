@@ -86,3 +86,26 @@ def test_a_jittered_start_stays_within_its_bound_and_repeats_with_its_seed():
     assert np.array_equal(start(0.0, 3), lattice)
     with pytest.raises(CaseError, match=r"numerics.position_jitter: must lie in \[0.0, 0.25\], got 0.3"):
         start(0.3, 0)
+
+
+def test_the_start_is_compressed_as_the_equation_of_state_holds_it():
+    """Each column starts in discrete equilibrium: between rows, (p_k - p_k+1) / (y_k+1 - y_k)
+    = rho g with p = c^2 (rho - rho0), and the volumes m / rho tile the compressed spacing, so
+    sum_j m_j W_ij / rho_i is the kernel's lattice sum in the bulk (on the uncompressed lattice
+    the same densities were 0.33% off on average)."""
+    from taichi_slosh.solver.geometry import cfl_sound_speed, place_fluid
+    case = hydrostatic_case(dx=0.02)
+    c = cfl_sound_speed(case)
+    layout = place_fluid(case, c)
+    column = np.abs(layout.position[:, 0] - layout.position[0, 0]) < 1e-12
+    y = layout.position[column, 1]
+    order = np.argsort(y)
+    y, depth = y[order], layout.depth[column][order]
+    rho = RHO * (1 + G * depth / c**2)
+    p = c**2 * (rho - RHO)
+    slope = -np.diff(p) / np.diff(y)
+    np.testing.assert_allclose(slope, G * 0.5 * (rho[1:] + rho[:-1]), rtol=1e-6)
+    assert y[-1] < H - 0.5 * case.numerics.dx   # the column is shorter than the uncompressed fill
+    np.testing.assert_allclose(layout.depth[column][order], H - (np.arange(len(y)) + 0.5) * 0.02, atol=1e-12)
+    consistency = ts.Simulation(case).density_consistency()
+    assert consistency["particles"] > 100 and consistency["mean"] < 5e-4, consistency

@@ -113,11 +113,38 @@ def test_eddy_viscosity_of_uniform_shear(sim):
 
 
 def test_lattice_sum_matches_validation(sim):
-    from taichi_slosh.solver.kernel import kernel_value_np
+    from taichi_slosh.solver.kernel import SmoothingKernel
     dx = 1.0
-    h = 1.3 * dx
+    cubic = SmoothingKernel("cubic_spline", 1.3 * dx)
     i, j = np.meshgrid(np.arange(-4, 5), np.arange(-4, 5))
     r = np.hypot(i, j) * dx
-    assert np.sum(kernel_value_np(r, h)) * dx**2 == pytest.approx(0.99995, abs=5e-5)
+    assert np.sum(cubic.value_np(r)) * dx**2 == pytest.approx(0.99995, abs=5e-5)
     top = j <= 0
-    assert np.sum(kernel_value_np(r[top], h)) * dx**2 == pytest.approx(0.763, abs=1e-3)
+    assert np.sum(cubic.value_np(r[top])) * dx**2 == pytest.approx(0.763, abs=1e-3)
+    assert cubic.lattice_sum(dx) == pytest.approx(np.sum(cubic.value_np(r)) * dx**2, rel=1e-12)
+
+
+@pytest.mark.parametrize("kind", ["wendland_c2", "cubic_spline"])
+def test_kernel_is_normalised_and_its_derivative_is_its_slope(kind):
+    """int W dA = 1 over the 2h disc, and the Taichi dW/dr is the slope of W (central
+    differences), both in the Taichi functions the step compiles."""
+    from taichi_slosh.solver.kernel import SmoothingKernel
+    h = 0.013
+    kernel = SmoothingKernel(kind, h)
+    r = np.linspace(0.0, 2.0 * h, 40001)
+    assert np.sum(kernel.value_np(r) * 2 * np.pi * r) * (r[1] - r[0]) == pytest.approx(1.0, abs=1e-6)
+    radii = ti.field(float, 64)
+    out = ti.Vector.field(3, float, 64)
+    radii.from_numpy(np.linspace(0.01, 1.99, 64) * h)
+    step = 1e-6 * h
+
+    @ti.kernel
+    def evaluate():
+        for k in radii:
+            out[k] = ti.Vector([kernel.value(radii[k]), kernel.derivative(radii[k]),
+                                (kernel.value(radii[k] + step) - kernel.value(radii[k] - step)) / (2 * step)])
+
+    evaluate()
+    v = out.to_numpy()
+    np.testing.assert_allclose(v[:, 0], kernel.value_np(radii.to_numpy()), rtol=1e-12)
+    np.testing.assert_allclose(v[:, 1], v[:, 2], rtol=1e-6, atol=1e-9 * np.abs(v[:, 1]).max())

@@ -48,7 +48,7 @@ def _view_box(case) -> tuple[float, float, float, float]:
     amplitude, all surge offsets within the surge amplitude), with the wall particles."""
     from ..settings import wall_rows
     L, H = case.tank.length, case.tank.height
-    w = (wall_rows(case.numerics.h_factor) + 0.5) * case.numerics.dx
+    w = (wall_rows(case.h_factor) + 0.5) * case.numerics.dx
     corners = np.array([[-w, -w], [L + w, -w], [L + w, H + w], [-w, H + w]])
     centre = np.asarray(case.motion.centre, float)
     a = abs(case.motion.pitch.amplitude) if case.motion.pitch is not None else 0.0

@@ -3,7 +3,7 @@ gradient for the eddy viscosity (Eq. 20-24) and the Shepard density filter (Eq. 
 import taichi as ti
 
 from . import status, terms as physics
-from .kernel import DIM, kernel_value
+from .kernel import DIM, SmoothingKernel
 
 GradientSums = ti.types.struct(
     v=ti.types.vector(DIM, float),        # v_i
@@ -29,7 +29,8 @@ class GradientCorrection:
     def __init__(self, case, fluid, walls, terms, status_field):
         f = case.features
         self.fluid_set, self.walls, self.terms, self.status = fluid, walls, terms, status_field
-        self.h = case.numerics.h_factor * case.numerics.dx
+        self.h = case.h_factor * case.numerics.dx
+        self.kernel = SmoothingKernel.for_case(case)
         self.min_det = f.kgc_min_det
         self.min_support = f.kgc_min_support
         self.blend = f.kgc_blend
@@ -45,7 +46,7 @@ class GradientCorrection:
         if ti.static(self.terms.density_gradient):
             s.D += V * (rho_j - s.rho) * gw
         if ti.static(self.terms.kgc):
-            s.support += V * kernel_value(ti.sqrt(r2), self.h)
+            s.support += V * self.kernel.value(ti.sqrt(r2))
 
     @ti.func
     def fluid_gradient(self, i, j, x_ij, r2, gw, softened, s: ti.template()):
@@ -82,7 +83,7 @@ class GradientCorrection:
         fl = self.fluid_set
         return GradientSums(v=fl.v[i], rho=fl.rho[i], M=ti.Matrix.zero(float, DIM, DIM),
                             G=ti.Matrix.zero(float, DIM, DIM), D=ti.Vector.zero(float, DIM),
-                            support=kernel_value(0.0, self.h) * fl.mass[i] / fl.rho[i],
+                            support=self.kernel.value(0.0) * fl.mass[i] / fl.rho[i],
                             laplacian_v=ti.Vector.zero(float, DIM), laplacian_x=ti.Vector.zero(float, DIM),
                             fluid_M=ti.Matrix.zero(float, DIM, DIM), fluid_G=ti.Matrix.zero(float, DIM, DIM))
 
@@ -147,11 +148,11 @@ class ShepardFilter:
 
     def __init__(self, case, fluid, walls):
         self.fluid_set, self.walls = fluid, walls
-        self.h = case.numerics.h_factor * case.numerics.dx
+        self.kernel = SmoothingKernel.for_case(case)
 
     @ti.func
     def _add(self, s: ti.template(), m, rho, r2):
-        w = kernel_value(ti.sqrt(r2), self.h)
+        w = self.kernel.value(ti.sqrt(r2))
         s.mass += m * w
         s.volume += m / rho * w
 

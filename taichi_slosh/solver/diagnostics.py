@@ -2,7 +2,7 @@
 import taichi as ti
 
 from . import terms as physics
-from .kernel import DIM, kernel_gradient, kernel_value
+from .kernel import DIM
 from .particles import real_array
 
 LinearGradient = ti.types.struct(f=float, grad=ti.types.vector(DIM, float))
@@ -25,12 +25,12 @@ class Diagnostics:
     @ti.func
     def fluid(self, i, j, x_ij, r2, s: ti.template()):
         fl = self.solver.fluid
-        s.grad += fl.volume(j) * (self._linear(fl.x[j]) - s.f) * kernel_gradient(x_ij, ti.sqrt(r2), self.solver.h)
+        s.grad += fl.volume(j) * (self._linear(fl.x[j]) - s.f) * self.solver.kernel.gradient(x_ij, ti.sqrt(r2))
 
     @ti.func
     def virtual(self, i, b, x_ib, r2, s: ti.template()):
         w = self.solver.walls
-        s.grad += w.volume(b) * (self._linear(w.x[b]) - s.f) * kernel_gradient(x_ib, ti.sqrt(r2), self.solver.h)
+        s.grad += w.volume(b) * (self._linear(w.x[b]) - s.f) * self.solver.kernel.gradient(x_ib, ti.sqrt(r2))
 
     @ti.kernel
     def _gradient_of_linear(self, out: ti.template()):
@@ -79,9 +79,11 @@ class Diagnostics:
                 self.surface[i] = int(self.solver.h * s.gradient.norm() > SURFACE_GRADIENT)
 
     def density_consistency(self):
-        """(sum_j m_j W_ij / rho_i - 1, full) per fluid particle in slot order: the
+        """(sum_j m_j W_ij / (rho_i S) - 1, full) per fluid particle in slot order: the
         consistency of the densities with the spacing, and whether i's support is complete
-        (no free-surface particle within 2h; walls complete it)."""
+        (no free-surface particle within 2h; walls complete it). S is the kernel's own sum on the
+        start's square lattice (kernel.lattice_sum: 1.0105 for the Wendland kernel at h = 1.3 dx,
+        0.99995 for the cubic spline), so a start in perfect order reads 0 with either kernel."""
         if not hasattr(self, "mass_sum"):
             n = self.solver.fluid.n
             self.mass_sum = ti.field(float, n)
@@ -92,7 +94,8 @@ class Diagnostics:
         self._support_pass(self._sums_task)
         self._support_pass(self._surface_task)
         rho = self.solver.fluid.rho.to_numpy()
-        return self.mass_sum.to_numpy() / rho - 1.0, self.full.to_numpy().astype(bool)
+        lattice = self.solver.kernel.lattice_sum(self.solver.dx)
+        return self.mass_sum.to_numpy() / (rho * lattice) - 1.0, self.full.to_numpy().astype(bool)
 
     @ti.kernel
     def apply_shepard(self):
@@ -136,9 +139,9 @@ class _SupportTask:
     @ti.func
     def _add(self, s: ti.template(), m, rho, x_ij, r2):
         r = ti.sqrt(r2)
-        s.mass += m * kernel_value(r, self.solver.h)
+        s.mass += m * self.solver.kernel.value(r)
         if r2 > 0.0:
-            s.gradient += m / rho * kernel_gradient(x_ij, r, self.solver.h)
+            s.gradient += m / rho * self.solver.kernel.gradient(x_ij, r)
 
 
 @ti.data_oriented
@@ -154,7 +157,7 @@ class _ReverseGradient:
     @ti.func
     def _add(self, s: ti.template(), i, x_ij, r2, m_j, f_j, rho_j, L_j):
         fl = self.solver.fluid
-        g = kernel_gradient(x_ij, ti.sqrt(r2), self.solver.h)
+        g = self.solver.kernel.gradient(x_ij, ti.sqrt(r2))
         s.grad -= fl.rho[i] * physics.reverse_pressure_acceleration(m_j, s.f, 1.0 / fl.rho[i], f_j, 1.0 / rho_j,
                                                                     fl.L[i] @ g, L_j @ g)
 

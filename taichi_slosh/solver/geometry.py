@@ -14,7 +14,7 @@ from ..settings import Case, block_x_max
 class FluidLayout:
     position: np.ndarray   # (N, 2)
     mass: np.ndarray       # (N,)
-    surface: np.ndarray    # (N,) initial surface height above each particle, for hydrostatics
+    depth: np.ndarray      # (N,) the fill's uncompressed depth above each particle: rho = rho0 (1 + g depth / c^2)
 
 
 def spacing(length: float, dx: float) -> tuple[int, float]:
@@ -23,7 +23,14 @@ def spacing(length: float, dx: float) -> tuple[int, float]:
     return n, length / n
 
 
-def place_fluid(case: Case) -> FluidLayout:
+def place_fluid(case: Case, sound_speed: float | None = None) -> FluidLayout:
+    """The fill on a lattice. With the sound speed, each column is compressed as the
+    equation of state holds it at rest: the particle whose uncompressed height is y (the mass
+    below it, over rho0) sits at y' with rho0 int_0^y' exp(g (T' - s) / c^2) ds = rho0 y, so
+    that rho = rho0 (1 + g (T - y) / c^2) gives dp/dy' = -rho g exactly and the volumes
+    m / rho match the spacing. On the uncompressed lattice the same densities are 0.5% too
+    heavy at the bottom (g H / c^2), and the column sank into a state whose bottom pressure read
+    0.45% above rho0 g H at every resolution (docs/benchmarks.md, "Eleventh round")."""
     dx = case.numerics.dx
     rho0 = case.fluid.density
     pos, mass, surf = [], [], []
@@ -36,8 +43,12 @@ def place_fluid(case: Case) -> FluidLayout:
             # each column fills exactly up to its surface: a wave smaller than dx survives
             n, sy = spacing(top, dx)
             ys = (np.arange(n) + 0.5) * sy
+            depth = top - ys
+            if sound_speed is not None:
+                a = case.fluid.gravity / sound_speed**2
+                ys = (np.log1p(a * top) - np.log1p(a * depth)) / a
             pos.append(np.column_stack([np.full(n, x), ys]))
-            surf.append(np.full(n, top))
+            surf.append(depth)
             mass.append(np.full(n, rho0 * sx * sy))
     pos, mass, surf = np.concatenate(pos), np.concatenate(mass), np.concatenate(surf)
     keep = np.ones(len(pos), bool)
@@ -72,7 +83,7 @@ def cfl_sound_speed(case: Case) -> float:
 
 def bulk_viscosity(case: Case, sound_speed: float) -> float:
     """zeta = beta h c (m^2/s) of features.bulk_viscosity; 0: off."""
-    h = case.numerics.h_factor * case.numerics.dx
+    h = case.h_factor * case.numerics.dx
     return case.features.bulk_viscosity * h * sound_speed
 
 

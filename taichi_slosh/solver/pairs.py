@@ -28,7 +28,7 @@ import math
 
 import taichi as ti
 
-from .kernel import gradient_factor_and_softened, softened_inverse_square
+from .kernel import softened_inverse_square
 
 LIST_CAPACITY_FACTOR = 3.0   # list room, in neighbours of a regular lattice: compression, clumps
 
@@ -39,7 +39,9 @@ class Neighbours:
     # (n x 64 int32 and n x 64 float, 82 + 164 MB at 320k particles in f64)
     rebuilt_each_step = ("neighbour", "fluid_count", "count", "gradient_factor")
 
-    def __init__(self, fluid, fluid_grid, walls, wall_grid, support: float, dx: float):
+    def __init__(self, fluid, fluid_grid, walls, wall_grid, kernel, dx: float):
+        support = 2.0 * kernel.h
+        self.kernel = kernel
         self.fluid = fluid
         self.fluid_grid = fluid_grid
         self.walls = walls
@@ -53,7 +55,7 @@ class Neighbours:
         # dW/dr / r of each listed pair, from the first pass: positions do not move before the
         # momentum pass, which then takes grad W = x_ij dW/dr / r without a root or a division
         self.gradient_factor = ti.field(float, (n, self.capacity))
-        self.h = support / 2.0
+        self.h = kernel.h
 
     @ti.func
     def each_recording(self, i, task: ti.template(), state: ti.template()):
@@ -132,7 +134,7 @@ class Neighbours:
                     factor, softened = 0.0, 0.0
                     if ti.static(hasattr(task, "fluid_gradient")):
                         if ti.static(recording) or not listed:
-                            factor, softened = gradient_factor_and_softened(r2, self.h)
+                            factor, softened = self.kernel.gradient_factor_and_softened(r2)
                             if ti.static(recording):
                                 if listed:
                                     self.gradient_factor[i, k] = factor
@@ -188,5 +190,5 @@ class Neighbours:
                     if visit:
                         factor, softened = 0.0, 0.0
                         if ti.static(hasattr(task, "fluid_gradient")):
-                            factor, softened = gradient_factor_and_softened(r2, self.h)
+                            factor, softened = self.kernel.gradient_factor_and_softened(r2)
                         self._hand(i, j, x_ij, r2, factor, softened, task, state, virtual)

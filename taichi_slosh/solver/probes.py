@@ -11,13 +11,15 @@ returns one value per probe.
   the wall feels, p + zeta drho/dt, as the ghosts carry it.
 """
 
+import math
+
 import numpy as np
 import taichi as ti
 
 
 from ..probe_kinds import PRESSURE, WAVE_GAUGE
 from ..settings import Case
-from .kernel import DIM, kernel_value
+from .kernel import DIM
 from .particles import real_array
 
 PointSums = ti.types.struct(colour=float, weight=float, pressure=float)
@@ -30,14 +32,14 @@ class _Sampler:
     def __init__(self, case: Case, solver, probes):
         self.solver = solver
         self.n = len(probes)
-        self.h = solver.h
+        self.kernel = solver.kernel
         self.point = ti.Vector.field(DIM, float, self.n)
         self.point.from_numpy(real_array([[p.x, p.y] for p in probes]))
 
     @ti.func
     def fluid(self, k, j, x_kj, r2, s: ti.template()):
         fl = self.solver.fluid
-        wv = kernel_value(ti.sqrt(r2), self.h) * fl.mass[j] / fl.rho[j]
+        wv = self.kernel.value(ti.sqrt(r2)) * fl.mass[j] / fl.rho[j]
         s.colour += wv
         s.weight += wv
         s.pressure += wv * self.solver.rates.momentum_pressure(j)
@@ -45,7 +47,7 @@ class _Sampler:
     @ti.func
     def virtual(self, k, b, x_kb, r2, s: ti.template()):
         w = self.solver.walls
-        wv = kernel_value(ti.sqrt(r2), self.h) * w.mass[b] / w.rho[b]
+        wv = self.kernel.value(ti.sqrt(r2)) * w.mass[b] / w.rho[b]
         s.weight += wv
         s.pressure += wv * w.p[b]
 
@@ -56,7 +58,11 @@ class WaveGauge(_Sampler):
 
     def __init__(self, case: Case, solver, probes):
         super().__init__(case, solver, probes)
-        self.still_level = case.still_level
+        # the level the fill stands at under the equation of state's compression (geometry.place_fluid):
+        # lower than the mean depth H by about g H^2 / (2 c^2), 1.5 mm in surge_t13, an artefact of the
+        # artificial sound speed, which a gauge on still water should not read as a wave
+        a = case.fluid.gravity / solver.sound_speed**2
+        self.still_level = math.log1p(a * case.still_level) / a
         self.step = case.numerics.dx / 4.0
         self.samples = int(np.ceil(case.tank.height / self.step)) + 1
         self.colour = ti.field(float, (self.n, self.samples))

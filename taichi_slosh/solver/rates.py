@@ -24,7 +24,7 @@ class Rates:
     def __init__(self, case, fluid, walls, corrections, terms, sound_speed: float):
         f = case.features
         self.fluid_set, self.walls, self.corrections, self.terms = fluid, walls, corrections, terms
-        self.h = case.numerics.h_factor * case.numerics.dx
+        self.h = case.h_factor * case.numerics.dx
         self.c = sound_speed
         self.c2 = sound_speed**2
         self.rho0 = case.fluid.density

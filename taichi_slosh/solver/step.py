@@ -23,7 +23,7 @@ from .corrections import GradientCorrection, GradientSums, ShepardFilter
 from .frame import Frame, make_frame
 from .geometry import FluidLayout
 from .grid import CellGrid
-from .kernel import DIM
+from .kernel import DIM, SmoothingKernel
 from .loading import FieldLoader
 from .loops import LIGHT_BLOCK, Phase, PhasedLoop
 from .pairs import Neighbours
@@ -76,8 +76,9 @@ class Solver:
         self.terms = TermSet.for_case(case)
         n = case.numerics
         self.dx = n.dx
-        self.h = n.h_factor * n.dx
+        self.h = case.h_factor * n.dx
         self.support = 2.0 * self.h
+        self.kernel = SmoothingKernel.for_case(case)
         self.sound_speed = sound_speed
         self.rho0 = case.fluid.density
         self.tank = (case.tank.length, case.tank.height)
@@ -90,13 +91,13 @@ class Solver:
         self.fluid_grid = CellGrid(lower, upper, self.support, len(fluid.position))
         self.wall_grid = CellGrid(lower, upper, self.support, len(layout.position))
         c2 = sound_speed**2
-        rho = self.rho0 * (1.0 + case.fluid.gravity * (fluid.surface - fluid.position[:, 1]) / c2)
+        rho = self.rho0 * (1.0 + case.fluid.gravity * fluid.depth / c2)
         loader = FieldLoader()
         self.fluid = FluidParticles(fluid.position, fluid.mass, rho, self.terms, loader)
         self.walls = CoupledWalls(case, layout, self.wall_grid.bin_static(layout.position, loader), self.fluid,
                                   self.terms, sound_speed, tuple(float(v) for v in case.motion.centre), loader)
         loader.load()
-        self.pairs = Neighbours(self.fluid, self.fluid_grid, self.walls, self.wall_grid, self.support, n.dx)
+        self.pairs = Neighbours(self.fluid, self.fluid_grid, self.walls, self.wall_grid, self.kernel, n.dx)
         self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.status)
         self.shepard = ShepardFilter(case, self.fluid, self.walls)
         self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, sound_speed)

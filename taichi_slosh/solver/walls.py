@@ -24,7 +24,7 @@ from ..settings import Case, wall_rows
 from . import terms as physics
 from .frame import rotating_frame_acceleration
 from .geometry import bulk_viscosity, spacing
-from .kernel import DIM, kernel_value
+from .kernel import DIM, SmoothingKernel
 
 REPULSIVE, GHOST = 0, 1
 NO_TIP = 1e30
@@ -49,7 +49,7 @@ class _Rows:
     def __init__(self, case: Case):
         self.dx = case.numerics.dx
         self.rho0 = case.fluid.density
-        self.rows = wall_rows(case.numerics.h_factor)
+        self.rows = wall_rows(case.h_factor)
         self.parts = []
 
     def face(self, start, direction, length, normal, reach, tip=NO_TIP):
@@ -134,7 +134,8 @@ class CoupledWalls:
         self.n = m
         self.terms = terms
         self.dx = case.numerics.dx
-        self.h = case.numerics.h_factor * case.numerics.dx
+        self.h = case.h_factor * case.numerics.dx
+        self.kernel = SmoothingKernel.for_case(case)
         self.rho0 = case.fluid.density
         self.c2 = sound_speed**2
         self.centre = centre
@@ -298,7 +299,7 @@ class _FluidOnWall:
         fl, w = self.fluid_set, self.walls
         if w.faces(b, fl.x[j]):
             rho_j = fl.rho[j]
-            wv = kernel_value(ti.sqrt(r2), w.h) * fl.mass[j] / rho_j
+            wv = w.kernel.value(ti.sqrt(r2)) * fl.mass[j] / rho_j
             scalar = w.carried(rho_j, x_bj, sums.body_force)
             if ti.static(self.zeta > 0):
                 if sums.bulk:
@@ -313,7 +314,7 @@ class _FluidOnWall:
         w = self.walls
         if w.kind[j] == REPULSIVE and w.normal[j].dot(w.normal[b]) > 0.0 and w.wet[j] > 0.0:
             rho_j = w.rho[j]
-            wv = kernel_value(ti.sqrt(r2), w.h) * w.mass[j] / rho_j
+            wv = w.kernel.value(ti.sqrt(r2)) * w.mass[j] / rho_j
             # repulsive velocities are mirrored; un-mirror before using them
             w.accumulate(sums, wv, -x_bj, w.carried(rho_j, x_bj, sums.body_force), -w.v[j])
 
