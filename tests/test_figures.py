@@ -184,3 +184,16 @@ def test_probe_samples_wait_for_their_write_but_none_is_lost(tmp_path, monkeypat
     assert len(t) >= 5
     with h5py.File(path, "r") as f:
         assert np.array_equal(f["probes/bottom/t"][:], t) and np.array_equal(f["probes/bottom/value"][:], p)
+
+
+def test_a_record_from_before_the_kernel_switch_resumes_on_the_cubic_spline(pitch_case):
+    """Results and checkpoints written before features.kernel existed ran the cubic spline; a
+    resume must not switch such a run to the Wendland kernel halfway."""
+    import json
+    from taichi_slosh.output.results import case_from_json, case_to_json
+    record = json.loads(case_to_json(pitch_case))
+    assert case_from_json(json.dumps(record)).features.kernel == pitch_case.features.kernel == "wendland_c2"
+    del record["features"]["kernel"]
+    record["numerics"]["h_factor"] = 1.3   # as every record then stored it
+    old = case_from_json(json.dumps(record))
+    assert old.features.kernel == "cubic_spline" and old.h_factor == 1.3

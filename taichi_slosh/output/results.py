@@ -54,7 +54,8 @@ def case_from_json(text: str) -> Case:
         "name": d["name"], "description": d["description"], "tank": d["tank"],
         "fluid_block": d["fluid_blocks"], "baffle": d["baffles"], "probe": d["probes"],
         "fluid": d["fluid"], "numerics": d["numerics"],
-        "features": {k: v for k, v in d["features"].items()},
+        # a record from before features.kernel existed ran the cubic spline
+        "features": {"kernel": "cubic_spline", **d["features"]},
     }
     case = case_from_dict(data, name=d["name"])
     case.motion = motion_from_record(d["motion"])
