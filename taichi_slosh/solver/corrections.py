@@ -3,7 +3,7 @@ gradient for the eddy viscosity (Eq. 20-24) and the Shepard density filter (Eq. 
 import taichi as ti
 
 from . import status, terms as physics
-from .kernel import DIM, SmoothingKernel
+from .kernel import DIM
 
 GradientSums = ti.types.struct(
     v=ti.types.vector(DIM, float),        # v_i
@@ -26,11 +26,11 @@ class GradientCorrection:
     """Fills L_i (KGC) and, with turbulence, nu_t and the Reynolds stress R_i."""
     includes_self = False
 
-    def __init__(self, case, fluid, walls, terms, status_field):
+    def __init__(self, case, fluid, walls, terms, kernel, status_field):
         f = case.features
         self.fluid_set, self.walls, self.terms, self.status = fluid, walls, terms, status_field
         self.h = case.h_factor * case.numerics.dx
-        self.kernel = SmoothingKernel.for_case(case)
+        self.kernel = kernel
         self.min_det = f.kgc_min_det
         self.min_support = f.kgc_min_support
         self.blend = f.kgc_blend
@@ -146,9 +146,9 @@ class ShepardFilter:
     """Eq. (10)-(11): rho_i = sum m_j W_ij / sum V_j W_ij over fluid and walls, self included."""
     includes_self = True
 
-    def __init__(self, case, fluid, walls):
+    def __init__(self, fluid, walls, kernel):
         self.fluid_set, self.walls = fluid, walls
-        self.kernel = SmoothingKernel.for_case(case)
+        self.kernel = kernel
 
     @ti.func
     def _add(self, s: ti.template(), m, rho, r2):

@@ -23,6 +23,14 @@ def spacing(length: float, dx: float) -> tuple[int, float]:
     return n, length / n
 
 
+def compressed_height(top, depth, gravity: float, sound_speed: float):
+    """Height above the bottom of the point an uncompressed depth below the top T of a column at
+    rest, compressed as the equation of state holds it: (ln(1 + a T) - ln(1 + a depth)) / a with
+    a = g / c^2 (place_fluid); at depth 0, the level the compressed column stands at."""
+    a = gravity / sound_speed**2
+    return (np.log1p(a * top) - np.log1p(a * depth)) / a
+
+
 def place_fluid(case: Case, sound_speed: float | None = None) -> FluidLayout:
     """The fill on a lattice. With the sound speed, each column is compressed as the
     equation of state holds it at rest: the particle whose uncompressed height is y (the mass
@@ -45,8 +53,7 @@ def place_fluid(case: Case, sound_speed: float | None = None) -> FluidLayout:
             ys = (np.arange(n) + 0.5) * sy
             depth = top - ys
             if sound_speed is not None:
-                a = case.fluid.gravity / sound_speed**2
-                ys = (np.log1p(a * top) - np.log1p(a * depth)) / a
+                ys = compressed_height(top, depth, case.fluid.gravity, sound_speed)
             pos.append(np.column_stack([np.full(n, x), ys]))
             surf.append(depth)
             mass.append(np.full(n, rho0 * sx * sy))

@@ -11,14 +11,13 @@ returns one value per probe.
   the wall feels, p + zeta drho/dt, as the ghosts carry it.
 """
 
-import math
-
 import numpy as np
 import taichi as ti
 
 
 from ..probe_kinds import PRESSURE, WAVE_GAUGE
 from ..settings import Case
+from .geometry import compressed_height
 from .kernel import DIM
 from .particles import real_array
 
@@ -61,8 +60,7 @@ class WaveGauge(_Sampler):
         # the level the fill stands at under the equation of state's compression (geometry.place_fluid):
         # lower than the mean depth H by about g H^2 / (2 c^2), 1.5 mm in surge_t13, an artefact of the
         # artificial sound speed, which a gauge on still water should not read as a wave
-        a = case.fluid.gravity / solver.sound_speed**2
-        self.still_level = math.log1p(a * case.still_level) / a
+        self.still_level = float(compressed_height(case.still_level, 0.0, case.fluid.gravity, solver.sound_speed))
         self.step = case.numerics.dx / 4.0
         self.samples = int(np.ceil(case.tank.height / self.step)) + 1
         self.colour = ti.field(float, (self.n, self.samples))

@@ -24,7 +24,7 @@ from ..settings import Case, wall_rows
 from . import terms as physics
 from .frame import rotating_frame_acceleration
 from .geometry import bulk_viscosity, spacing
-from .kernel import DIM, SmoothingKernel
+from .kernel import DIM
 
 REPULSIVE, GHOST = 0, 1
 NO_TIP = 1e30
@@ -128,14 +128,14 @@ class CoupledWalls:
     """Repulsive and ghost particles, fixed in the tank frame, laid out by cell once."""
     rebuilt_each_step = ("inverse_rho",)   # the step's wall values set it before a pass reads it
 
-    def __init__(self, case: Case, layout: WallLayout, order: np.ndarray, fluid, terms,
+    def __init__(self, case: Case, layout: WallLayout, order: np.ndarray, fluid, terms, kernel,
                  sound_speed: float, centre, loader):
         m = len(layout.position)
         self.n = m
         self.terms = terms
         self.dx = case.numerics.dx
         self.h = case.h_factor * case.numerics.dx
-        self.kernel = SmoothingKernel.for_case(case)
+        self.kernel = kernel
         self.rho0 = case.fluid.density
         self.c2 = sound_speed**2
         self.centre = centre
