@@ -182,14 +182,14 @@ class Features:
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2
     density_diffusion: float = 0.1     # delta of the delta-SPH term; 0: off
     density_diffusion_form: str = "renormalised"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
-    artificial_viscosity: float = 0.05  # Monaghan's alpha; 0: off
+    artificial_viscosity: float = 0.0  # Monaghan's alpha; 0: off
     viscosity_jump: str = "plain"      # velocity jump the dissipation sees: "plain" (v_i - v_j) | "reconstructed" (less its linear part)
     wall_dissipation: str = "slip"     # the jump the dissipation sees in a wall pair: "full" (v_i - v_b, Eq. 30's
                                        # no-slip image) | "slip" (tangentially a free-slip image: the particle less the
                                        # fluid beside the wall) | "normal" (its wall-normal part). Both of the last
                                        # take alpha's friction off the walls: waves damped half as much, but the fill's
                                        # acoustic ringing reaches the wall pressures (benchmarks.md, sixth, seventh round)
-    hyperviscosity: float = 0.0        # beta: a = -nu4 lap(lap v), nu4 = beta h^3 c, on fluid pairs; damps particle
+    hyperviscosity: float = 0.01       # beta: a = -nu4 lap(lap v), nu4 = beta h^3 c, on fluid pairs; damps particle
                                        # noise as (k h)^4, so a wave (k h << 1) barely feels it; 0: off
     riemann_limiter: float = 0.0       # eta of the low-dissipation Riemann limiter (Zhang, Hu & Adams 2017, about 3); 0: off
     bulk_viscosity: float = 1.5        # beta: the momentum sees p + zeta drho/dt, zeta = beta h c, a bulk viscosity that
@@ -210,20 +210,23 @@ class Features:
 
 # the switches that tell the schemes apart; every preset sets all of them
 _PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", reverse_kgc=False,
-                    density_diffusion_form="hydrostatic", wall_dissipation="full", bulk_viscosity=0.0)
+                    density_diffusion_form="hydrostatic", wall_dissipation="full", bulk_viscosity=0.0,
+                    hyperviscosity=0.0)
 PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
     # a continuity that is the rate of sum_j m_j W_ij (walls at rest), the renormalised
-    # delta-SPH term, and Monaghan's alpha = 0.05 against the particle noise the correction
-    # alone lets grow (docs/benchmarks.md, "A consistent default"); alpha without its
-    # friction along the walls (slip), which halves the wave damping, and a bulk viscosity
-    # for the fill's acoustic mode, which that friction used to damp ("Seventh round"); the
-    # Wendland kernel at h = 1.5 dx, which keeps the lattice in order: the still tank 2-5 times
-    # quieter and the free-mode period within 0.5% from n = 10 ("Eleventh round")
+    # delta-SPH term (docs/benchmarks.md, "A consistent default"); the Wendland kernel at
+    # h = 1.5 dx, which keeps the lattice in order ("Eleventh round"); against the particle
+    # noise the correction alone lets grow, a (k h)^4 filter (hyperviscosity), which a wave
+    # barely feels, instead of Monaghan's alpha, and a bulk viscosity for the fill's acoustic
+    # mode, which puts the artificial c of Eq. (9) on the wall pressures: waves damped 2-2.5
+    # times less than with alpha = 0.05 and the still tank 2.5-12 times stiller ("Twelfth round").
+    # wall_dissipation only acts with alpha: slip, so that --set artificial_viscosity=0.05
+    # hyperviscosity=0 gives the default of the eleventh round back
     "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
-                       density_diffusion_form="renormalised", artificial_viscosity=0.05, wall_dissipation="slip",
-                       bulk_viscosity=1.5),
+                       density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
+                       wall_dissipation="slip", bulk_viscosity=1.5),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")

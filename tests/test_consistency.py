@@ -146,9 +146,10 @@ def _by_particle(sim, field):
 
 def _still_lattice(**settings):
     """The small tank at rest with equal densities (p = 0 in the fluid) and no laminar
-    viscosity: what acts on the velocity is the dissipation alone (the bulk viscosity only
-    where a test asks for it)."""
+    viscosity: what acts on the velocity is the dissipation alone (the bulk viscosity and the
+    hyperviscosity only where a test asks for them)."""
     settings.setdefault("bulk_viscosity", 0.0)
+    settings.setdefault("hyperviscosity", 0.0)
     settings.setdefault("h_factor", 1.3)   # the default's 1.5 dx leaves too few complete supports in this tank
     case = hydrostatic_case(preset="consistent", dx=0.02, t_end=0.01, **settings)
     case.fluid.viscosity = 0.0
@@ -287,13 +288,16 @@ def test_hyperviscosity_leaves_a_linear_flow_alone_and_damps_noise_as_k_to_the_f
     assert 0 <= wave_rate < 1e-3 * noise_rate
 
 
-def test_low_dissipation_keeps_the_still_tank_still():
-    # the reverse KGC's particle noise grows on a still tank; alpha = 0.05 (`consistent`)
-    # slows it (0.0097 sqrt(g h) at 3 s, n = 10), the (k h)^4 filter holds it
-    case = hydrostatic_case(preset="low_dissipation", dx=0.03, t_end=3.0)
+@pytest.mark.parametrize("preset, t_end, bound", [("consistent", 10.0, 3e-3), ("low_dissipation", 3.0, 4e-3)])
+def test_the_noise_filter_keeps_the_still_tank_still(preset, t_end, bound):
+    # the reverse KGC's particle noise grows on a still tank; alpha = 0.05 (the default of the
+    # eleventh round) slowed it (0.0055 sqrt(g h) after 10 s at n = 10), the (k h)^4 filter
+    # holds it. On the Wendland kernel the start's sliding along the side walls (0.0067 at
+    # 3 s) has died out by 5 s (docs/benchmarks.md, "Twelfth round")
+    case = hydrostatic_case(preset=preset, dx=0.03, t_end=t_end)
     sim = ts.Simulation(case)
     sim.run()
     g_h = 9.81 * 0.3
-    assert np.abs(sim.velocities()).max() < 4e-3 * np.sqrt(g_h)
+    assert np.abs(sim.velocities()).max() < bound * np.sqrt(g_h)
     t, p = sim.probe("bottom")
     assert abs(np.mean(p[t > 1.0]) / (1000.0 * g_h) - 1) < 0.01

@@ -31,6 +31,18 @@ def test_every_preset_survives_a_short_surge(preset):
     assert "motion" in compiled and "rotation" not in compiled
 
 
+SCHEME_SWITCHES = {"kernel", "boundary", "continuity_walls", "density_correction_interval", "kgc", "reverse_kgc",
+                   "turbulence", "density_diffusion", "density_diffusion_form", "artificial_viscosity",
+                   "hyperviscosity", "wall_dissipation", "bulk_viscosity"}
+
+
+@pytest.mark.parametrize("preset", sorted(PRESETS))
+def test_every_preset_sets_every_switch_that_tells_the_schemes_apart(preset):
+    # the dataclass defaults are the default preset's: a switch a preset leaves out follows
+    # every change to the default (the paper's presets took the default's hyperviscosity)
+    assert SCHEME_SWITCHES <= set(PRESETS[preset]), SCHEME_SWITCHES - set(PRESETS[preset])
+
+
 def test_still_tank_compiles_no_motion():
     sim = ts.Simulation(hydrostatic_case(t_end=0.01))
     assert "motion" not in sim.stats()["compiled_terms"]

@@ -1,7 +1,8 @@
 import collections, glob, json, os
 """The eleventh round's tables from the JSON files beside this script (python table.py)."""
 HERE = os.path.dirname(os.path.abspath(__file__))
-variants = {"A: cubic, h 1.3 dx, lattice start (before)": "A_", "B: cubic, compressed start": "B_",
+# another round's script may hand in its own variants (name: path prefix, absolute or from here)
+variants = globals().get("VARIANTS") or {"A: cubic, h 1.3 dx, lattice start (before)": "A_", "B: cubic, compressed start": "B_",
             "C: Wendland, h 1.3 dx, compressed start": "C_", "D: Wendland, h 1.5 dx, compressed start (the new default)": "D_"}
 # D_zfinal_*: the D rows rerun on the final code, whose wave gauges measure from the compressed level
 rows = collections.defaultdict(dict)
