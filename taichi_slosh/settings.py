@@ -208,7 +208,11 @@ class Features:
         return ", ".join([self.preset] + [f"{k}={v}" for k, v in self.changes().items()])
 
 
-# the switches that tell the schemes apart; every preset sets all of them
+# the switches that tell the schemes apart; every preset sets all of them, since the Features
+# defaults are the default preset's and a switch left out would follow every change to it
+SCHEME_SWITCHES = ("kernel", "boundary", "continuity_walls", "density_correction_interval", "kgc", "reverse_kgc",
+                   "turbulence", "density_diffusion", "density_diffusion_form", "artificial_viscosity",
+                   "hyperviscosity", "wall_dissipation", "bulk_viscosity")
 _PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", reverse_kgc=False,
                     density_diffusion_form="hydrostatic", wall_dissipation="full", bulk_viscosity=0.0,
                     hyperviscosity=0.0)

@@ -1,10 +1,12 @@
 """Presets and switches: every preset survives a short surge run; switched-off terms are not
 compiled in; the interpolation of virtual particles."""
+import dataclasses
+
 import numpy as np
 import pytest
 
 import taichi_slosh as ts
-from taichi_slosh.settings import PRESETS
+from taichi_slosh.settings import PRESETS, SCHEME_SWITCHES, Features
 from taichi_slosh.solver.walls import REPULSIVE
 from taichi_slosh.theory import wave_elevation
 from helpers import hydrostatic_case, surge_case
@@ -31,16 +33,13 @@ def test_every_preset_survives_a_short_surge(preset):
     assert "motion" in compiled and "rotation" not in compiled
 
 
-SCHEME_SWITCHES = {"kernel", "boundary", "continuity_walls", "density_correction_interval", "kgc", "reverse_kgc",
-                   "turbulence", "density_diffusion", "density_diffusion_form", "artificial_viscosity",
-                   "hyperviscosity", "wall_dissipation", "bulk_viscosity"}
-
-
 @pytest.mark.parametrize("preset", sorted(PRESETS))
 def test_every_preset_sets_every_switch_that_tells_the_schemes_apart(preset):
     # the dataclass defaults are the default preset's: a switch a preset leaves out follows
     # every change to the default (the paper's presets took the default's hyperviscosity)
-    assert SCHEME_SWITCHES <= set(PRESETS[preset]), SCHEME_SWITCHES - set(PRESETS[preset])
+    assert set(SCHEME_SWITCHES) <= {f.name for f in dataclasses.fields(Features)}
+    missing = set(SCHEME_SWITCHES) - set(PRESETS[preset])
+    assert not missing, missing
 
 
 def test_still_tank_compiles_no_motion():

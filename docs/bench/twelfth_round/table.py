@@ -1,6 +1,6 @@
 """The twelfth round's tables (python table.py), printed by the eleventh round's script: F from
 the JSON files beside this one, D and E from the eleventh round's (measured on that session's
-machine, which ran the same work 3.5-6.5 times faster)."""
+machine, which ran the same work 3.3-8.8 times faster)."""
 import os
 import runpy
 

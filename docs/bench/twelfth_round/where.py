@@ -9,7 +9,7 @@ over = {k: ts.settings.parse_value(v) for k, v in (x.split("=") for x in sys.arg
 case, _ = ab.still_water(n)
 case = ab.apply_overrides(case, preset=preset, settings=over)
 sim = ts.Simulation(case)
-g = 9.81; H = 0.3; u = math.sqrt(g * H)
+u = math.sqrt(case.fluid.gravity * case.fluid_blocks[0].height)
 for t in np.arange(0.5, 10.01, 0.5):
     sim.advance_to(t)
     v = np.linalg.norm(sim.velocities(), axis=1); x = sim.positions()
