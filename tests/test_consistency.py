@@ -288,12 +288,13 @@ def test_hyperviscosity_leaves_a_linear_flow_alone_and_damps_noise_as_k_to_the_f
     assert 0 <= wave_rate < 1e-3 * noise_rate
 
 
-@pytest.mark.parametrize("preset, t_end, bound", [("consistent", 10.0, 3e-3), ("low_dissipation", 3.0, 4e-3)])
+@pytest.mark.parametrize("preset, t_end, bound", [("consistent", 10.0, 1e-3), ("low_dissipation", 3.0, 4e-3)])
 def test_the_noise_filter_keeps_the_still_tank_still(preset, t_end, bound):
     # the reverse KGC's particle noise grows on a still tank; alpha = 0.05 (the default of the
     # eleventh round) slowed it (0.0055 sqrt(g h) after 10 s at n = 10), the (k h)^4 filter
-    # holds it. On the Wendland kernel the start's sliding along the side walls (0.0067 at
-    # 3 s) has died out by 5 s (docs/benchmarks.md, "Twelfth round")
+    # holds it. 1e-3 is issue 10's bound: 8.3e-4 with the side walls' rows level with the
+    # fill, 1.6e-3 with the rows laid out on the tank's height, which slid the columns beside
+    # the walls for the first 4 s (docs/benchmarks.md, "Thirteenth round")
     case = hydrostatic_case(preset=preset, dx=0.03, t_end=t_end)
     sim = ts.Simulation(case)
     sim.run()

@@ -109,3 +109,36 @@ def test_the_start_is_compressed_as_the_equation_of_state_holds_it():
     np.testing.assert_allclose(layout.depth[column][order], H - (np.arange(len(y)) + 0.5) * 0.02, atol=1e-12)
     consistency = ts.Simulation(case).density_consistency()
     assert consistency["particles"] > 100 and consistency["mean"] < 5e-4, consistency
+
+
+@pytest.mark.parametrize("wave", [0.0, 0.012])
+def test_the_side_walls_rows_stand_level_with_the_fill_beside_them(wave):
+    """Below its surface the column beside each side wall and the wall's rows share their
+    heights and masses per depth; above, the rows are even up to the lid. Laid out on the tank's
+    height (0.4 / 13 m against the fill's 0.03 m here), the rows stood out of step with the fill
+    and the still tank slid along its walls (docs/benchmarks.md, "Thirteenth round")."""
+    import dataclasses
+    from taichi_slosh.solver.geometry import cfl_sound_speed, place_fluid
+    from taichi_slosh.solver.walls import REPULSIVE, place_walls
+    dx = 0.03
+    case = hydrostatic_case(dx=dx)
+    case = dataclasses.replace(case, fluid_blocks=[dataclasses.replace(case.fluid_blocks[0], wave_amplitude=wave)])
+    c = cfl_sound_speed(case)
+    fluid, walls = place_fluid(case, c), place_walls(case, c)
+    L, top_of_tank = case.tank.length, case.tank.height
+    for face_x, inward in ((0.0, 1.0), (L, -1.0)):
+        x_column = fluid.position[np.argmin(inward * fluid.position[:, 0])][0]
+        column = np.abs(fluid.position[:, 0] - x_column) < 1e-12
+        fill = np.sort(fluid.position[column, 1])
+        row = (walls.kind == REPULSIVE) & (walls.normal[:, 0] == inward) & (walls.normal[:, 1] == 0.0)
+        assert np.allclose(walls.position[row, 0], face_x - inward * dx / 2)
+        order = np.argsort(walls.position[row, 1])
+        heights, mass = walls.position[row, 1][order], walls.mass[row][order]
+        below = len(fill)
+        np.testing.assert_allclose(heights[:below], fill, atol=1e-12)
+        # the column's particles weigh rho0 sx sy; the wall's rows rho0 sy dx
+        sx = np.diff(np.unique(fluid.position[:, 0]))[0]
+        np.testing.assert_allclose(mass[:below] / dx, fluid.mass[column][0] / sx, rtol=1e-12)
+        gaps = np.diff(heights[below - 1:])
+        assert gaps[1:].max() - gaps[1:].min() < 1e-12   # even above the surface
+        assert heights[-1] + gaps[-1] / 2 == pytest.approx(top_of_tank, abs=1e-12)

@@ -31,6 +31,28 @@ def compressed_height(top, depth, gravity: float, sound_speed: float):
     return (np.log1p(a * top) - np.log1p(a * depth)) / a
 
 
+def column_tops(block, tank, dx: float):
+    """The lattice columns of a fluid block: their x, their spacing, and the surface each fills
+    up to (the still height plus the block's standing-wave perturbation)."""
+    x0, x1 = block.x_min, block_x_max(block, tank)
+    nx, sx = spacing(x1 - x0, dx)
+    xs = x0 + (np.arange(nx) + 0.5) * sx
+    tops = block.height + block.wave_amplitude * np.cos(block.wave_mode * np.pi * (xs - x0) / (x1 - x0))
+    return xs, sx, tops
+
+
+def column_rows(top: float, dx: float, gravity: float, sound_speed: float | None):
+    """One column's particle heights, their uncompressed spacing and the depths above them. It
+    fills exactly up to its surface, so a wave smaller than dx survives; with the sound speed the
+    rows are compressed as the equation of state holds them at rest (compressed_height)."""
+    n, sy = spacing(top, dx)
+    ys = (np.arange(n) + 0.5) * sy
+    depth = top - ys
+    if sound_speed is not None:
+        ys = compressed_height(top, depth, gravity, sound_speed)
+    return ys, sy, depth
+
+
 def place_fluid(case: Case, sound_speed: float | None = None) -> FluidLayout:
     """The fill on a lattice. With the sound speed, each column is compressed as the
     equation of state holds it at rest: the particle whose uncompressed height is y (the mass
@@ -43,20 +65,12 @@ def place_fluid(case: Case, sound_speed: float | None = None) -> FluidLayout:
     rho0 = case.fluid.density
     pos, mass, surf = [], [], []
     for b in case.fluid_blocks:
-        x0, x1 = b.x_min, block_x_max(b, case.tank)
-        nx, sx = spacing(x1 - x0, dx)
-        xs = x0 + (np.arange(nx) + 0.5) * sx
-        surface = b.height + b.wave_amplitude * np.cos(b.wave_mode * np.pi * (xs - x0) / (x1 - x0))
-        for x, top in zip(xs, surface):
-            # each column fills exactly up to its surface: a wave smaller than dx survives
-            n, sy = spacing(top, dx)
-            ys = (np.arange(n) + 0.5) * sy
-            depth = top - ys
-            if sound_speed is not None:
-                ys = compressed_height(top, depth, case.fluid.gravity, sound_speed)
-            pos.append(np.column_stack([np.full(n, x), ys]))
+        xs, sx, tops = column_tops(b, case.tank, dx)
+        for x, top in zip(xs, tops):
+            ys, sy, depth = column_rows(top, dx, case.fluid.gravity, sound_speed)
+            pos.append(np.column_stack([np.full(len(ys), x), ys]))
             surf.append(depth)
-            mass.append(np.full(n, rho0 * sx * sy))
+            mass.append(np.full(len(ys), rho0 * sx * sy))
     pos, mass, surf = np.concatenate(pos), np.concatenate(mass), np.concatenate(surf)
     keep = np.ones(len(pos), bool)
     for b in case.baffles:  # no fluid inside a baffle or on its plate

@@ -85,7 +85,7 @@ class Solver:
         self.baffle_spans = [(b.x - b.thickness / 2, b.x + b.thickness / 2, b.height) for b in case.baffles]
         self.status = ti.field(float, status.SLOTS)
 
-        layout = place_walls(case)
+        layout = place_walls(case, sound_speed)
         pad = (layout.depth.max() if len(layout.depth) else 0.0) + self.support
         lower, upper = (-pad, -pad), (self.tank[0] + pad, self.tank[1] + pad)
         self.fluid_grid = CellGrid(lower, upper, self.support, len(fluid.position))

@@ -20,10 +20,10 @@ from dataclasses import dataclass, fields as dc_fields
 import numpy as np
 import taichi as ti
 
-from ..settings import Case, wall_rows
+from ..settings import Case, block_x_max, wall_rows
 from . import terms as physics
 from .frame import rotating_frame_acceleration
-from .geometry import bulk_viscosity, spacing
+from .geometry import bulk_viscosity, column_rows, column_tops, compressed_height, spacing
 from .kernel import DIM
 
 REPULSIVE, GHOST = 0, 1
@@ -52,15 +52,18 @@ class _Rows:
         self.rows = wall_rows(case.h_factor)
         self.parts = []
 
-    def face(self, start, direction, length, normal, reach, tip=NO_TIP):
-        """Rows behind a straight face from `start` along `direction`, normal into the fluid."""
-        n, s = spacing(length, self.dx)
+    def face(self, start, direction, length, normal, reach, tip=NO_TIP, stations=None):
+        """Rows behind a straight face from `start` along `direction`, normal into the fluid:
+        evenly spaced, or at `stations` = (distances along the face, the width each stands for)."""
+        if stations is None:
+            n, s = spacing(length, self.dx)
+            stations = ((np.arange(n) + 0.5) * s, np.full(n, s))
+        along, width = stations
         start, direction, normal = (np.asarray(v, float) for v in (start, direction, normal))
-        along = (np.arange(n) + 0.5) * s
         for k in range(self.rows):
             depth = (k + 0.5) * self.dx
             p = start + along[:, None] * direction - depth * normal
-            self.add(p, normal, depth, reach, REPULSIVE if k == 0 else GHOST, s * self.dx, tip)
+            self.add(p, normal, depth, reach, REPULSIVE if k == 0 else GHOST, width * self.dx, tip)
 
     def corner(self, point, nx, ny, reach):
         """The square block of virtual particles beyond a convex tank corner."""
@@ -77,22 +80,46 @@ class _Rows:
         p = np.atleast_2d(p)
         m = len(p)
         self.parts.append((p, np.tile(normal, (m, 1)), np.full(m, depth), np.full(m, reach),
-                           np.full(m, kind, dtype=np.int32), np.full(m, self.rho0 * area), np.full(m, tip)))
+                           np.full(m, kind, dtype=np.int32), np.broadcast_to(self.rho0 * np.asarray(area), (m,)),
+                           np.full(m, tip)))
 
     def layout(self) -> WallLayout:
         return WallLayout(*(np.concatenate(c) for c in zip(*self.parts)))
 
 
-def place_walls(case: Case) -> WallLayout:
+def side_wall_stations(case: Case, wall_x: float, sound_speed: float | None):
+    """Heights for a side wall's rows: level with the fluid column beside it, compressed as that
+    column is, up to its surface, then evenly spaced to the lid; evenly over the height where no
+    fill touches the wall. Rows laid out on the tank's height stood out of step with the fluid's
+    (0.0308 m against 0.03 m at n = 10), and the still tank slid along the walls for its first
+    four seconds (docs/benchmarks.md, "Thirteenth round"). None: evenly spaced."""
+    dx, H = case.numerics.dx, case.tank.height
+    for b in case.fluid_blocks:
+        xs, _, tops = column_tops(b, case.tank, dx)
+        beside = np.abs(np.array([b.x_min, block_x_max(b, case.tank)]) - wall_x) < 1e-9 * case.tank.length
+        if not beside.any():
+            continue
+        top = float(tops[0] if beside[0] else tops[-1])
+        low, widths, _ = column_rows(top, dx, case.fluid.gravity, sound_speed)
+        surface = top if sound_speed is None else float(compressed_height(top, 0.0, case.fluid.gravity, sound_speed))
+        n = int(round((H - surface) / dx))   # none in a sliver under the lid (a tank filled to it)
+        s = (H - surface) / max(n, 1)
+        high = surface + (np.arange(n) + 0.5) * s
+        return np.concatenate([low, high]), np.concatenate([np.full(len(low), widths), np.full(n, s)])
+    return None
+
+
+def place_walls(case: Case, sound_speed: float | None = None) -> WallLayout:
     """The tank's four walls, its corners and the baffles; the surface row only for the
-    plain repulsive boundary."""
+    plain repulsive boundary. The side walls' rows follow the fill beside them, compressed
+    as it is when the sound speed is given (side_wall_stations)."""
     L, H = case.tank.length, case.tank.height
     rows = _Rows(case)
     tank_reach = rows.dx  # fluid never lies behind a tank wall; keep repelling a particle that got there
     rows.face((0, 0), (1, 0), L, (0, 1), tank_reach)     # bottom
     rows.face((0, H), (1, 0), L, (0, -1), tank_reach)    # lid
-    rows.face((0, 0), (0, 1), H, (1, 0), tank_reach)     # left
-    rows.face((L, 0), (0, 1), H, (-1, 0), tank_reach)    # right
+    rows.face((0, 0), (0, 1), H, (1, 0), tank_reach, stations=side_wall_stations(case, 0.0, sound_speed))  # left
+    rows.face((L, 0), (0, 1), H, (-1, 0), tank_reach, stations=side_wall_stations(case, L, sound_speed))   # right
     for point, nx, ny in (((0, 0), (1, 0), (0, 1)), ((L, 0), (-1, 0), (0, 1)),
                           ((0, H), (1, 0), (0, -1)), ((L, H), (-1, 0), (0, -1))):
         rows.corner(point, nx, ny, tank_reach)
