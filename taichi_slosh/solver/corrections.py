@@ -14,6 +14,7 @@ GradientSums = ti.types.struct(
     support=float,                        # sum V_j W_ij, self included: 1 inside the fluid (KGC only)
     # the hyperviscosity's Laplacian, over the fluid alone: sum_j k_ij v_ij / m_i and sum_j k_ij x_ij / m_i
     # (terms.laplacian_weight), and M and sum V_j (v_j - v_i) (x) grad W for the velocity's linear part
+    # (with it, M and G above hold the wall pairs' shares until `finish`)
     laplacian_v=ti.types.vector(DIM, float), laplacian_x=ti.types.vector(DIM, float),
     fluid_M=ti.types.matrix(DIM, DIM, float), fluid_G=ti.types.matrix(DIM, DIM, float),
 )
@@ -38,11 +39,19 @@ class GradientCorrection:
         self.isotropic_coefficient = f.isotropic_coefficient
 
     @ti.func
-    def _add(self, s: ti.template(), V, x_ij, r2, gw, v_j, rho_j):
-        """One pair's share of the sums; gw = grad_i W_ij at distance sqrt(r2)."""
-        s.M += V * gw.outer_product(-x_ij)
-        if ti.static(self.terms.velocity_gradient):
-            s.G += V * (v_j - s.v).outer_product(gw)
+    def _add(self, s: ti.template(), V, x_ij, r2, gw, v_j, rho_j, fluid_pair: ti.template()):
+        """One pair's share of the sums; gw = grad_i W_ij at distance sqrt(r2). With the
+        hyperviscosity, a fluid pair's M and G go into the fluid's own sums only (`finish` adds
+        them to the walls')."""
+        M = V * gw.outer_product(-x_ij)
+        G = V * (v_j - s.v).outer_product(gw)
+        if ti.static(fluid_pair and self.terms.hyperviscosity):
+            s.fluid_M += M
+            s.fluid_G += G
+        else:
+            s.M += M
+            if ti.static(self.terms.velocity_gradient):
+                s.G += G
         if ti.static(self.terms.density_gradient):
             s.D += V * (rho_j - s.rho) * gw
         if ti.static(self.terms.kgc):
@@ -52,19 +61,17 @@ class GradientCorrection:
     def fluid_gradient(self, i, j, x_ij, r2, gw, softened, s: ti.template()):
         """A fluid pair, with grad W given (the step's pair list computes it once per pair)."""
         fl = self.fluid_set
-        V = fl.step_volume(j)
-        self._add(s, V, x_ij, r2, gw, fl.v[j], fl.rho[j])
+        rho_j, v_j = fl.rho[j], fl.v[j]
+        self._add(s, fl.step_volume(j), x_ij, r2, gw, v_j, rho_j, True)
         if ti.static(self.terms.hyperviscosity):
             # the fluid alone: walls and surface are free boundaries of the noise filter
-            k = physics.laplacian_weight(fl.mass[j], s.rho, fl.rho[j], x_ij, gw, softened)
-            s.laplacian_v += k * (s.v - fl.v[j])
+            k = physics.laplacian_weight(fl.mass[j], x_ij, gw, softened / (s.rho + rho_j))
+            s.laplacian_v += k * (s.v - v_j)
             s.laplacian_x += k * x_ij
-            s.fluid_M += V * gw.outer_product(-x_ij)
-            s.fluid_G += V * (fl.v[j] - s.v).outer_product(gw)
 
     @ti.func
     def virtual_gradient(self, i, b, x_ib, r2, gw, softened, s: ti.template()):
-        self._add(s, self.walls.step_volume(b), x_ib, r2, gw, self.walls.v[b], self.walls.rho[b])
+        self._add(s, self.walls.step_volume(b), x_ib, r2, gw, self.walls.v[b], self.walls.rho[b], False)
 
     @ti.func
     def blended_inverse(self, M):
@@ -91,6 +98,9 @@ class GradientCorrection:
     def finish(self, i, s: ti.template()):
         """L_i, grad rho, grad v and the Reynolds stress from the walked sums."""
         fl = self.fluid_set
+        if ti.static(self.terms.hyperviscosity):
+            s.M += s.fluid_M
+            s.G += s.fluid_G
         L = ti.Matrix.identity(float, DIM)
         if ti.static(self.terms.kgc):
             if s.M.determinant() > self.min_det:

@@ -132,9 +132,20 @@ class Rates:
             s.drho += physics.continuity_rate(m_j, v_ij, grad_w)
 
     @ti.func
+    def viscous_reciprocal(self, rho_i, rho_j, r2, fluid_pair: ti.template()):
+        """The pair's one division for the viscosities and, on fluid pairs, the Laplacian of
+        the hyperviscosity (0 where no term takes it)."""
+        reciprocal = 0.0
+        if ti.static(self.terms.laminar_viscosity or self.terms.artificial_viscosity
+                     or (fluid_pair and self.terms.hyperviscosity)):
+            reciprocal = physics.viscous_reciprocal(rho_i, rho_j, r2, self.h)
+        return reciprocal
+
+    @ti.func
     def pair_acceleration(self, s: ti.template(), x_ij, r2, grad_w, v_j, jump, rho_j, inverse_rho_j, p_j, m_j,
-                          R_j, L_j):
-        """`jump` is the velocity difference the dissipation acts on."""
+                          R_j, L_j, reciprocal):
+        """`jump` is the velocity difference the dissipation acts on; `reciprocal` is
+        viscous_reciprocal."""
         grad_c = s.L @ grad_w
         v_ij = s.v - v_j
         acc = ti.Vector.zero(float, DIM)
@@ -143,11 +154,8 @@ class Rates:
                                                         L_j @ grad_w)
         else:
             acc = physics.pressure_acceleration(m_j, s.p, s.inverse_rho, p_j, inverse_rho_j, grad_c)
-        reciprocal = 0.0
-        if ti.static(self.terms.laminar_viscosity or self.terms.artificial_viscosity):
-            reciprocal = physics.viscous_reciprocal(s.rho, rho_j, r2, self.h)
         if ti.static(self.terms.laminar_viscosity):
-            acc += physics.laminar_viscosity(m_j, self.nu, x_ij, v_ij, grad_w, reciprocal)
+            acc += physics.laminar_viscosity(self.nu, physics.laplacian_weight(m_j, x_ij, grad_w, reciprocal), v_ij)
         if ti.static(self.terms.turbulence):
             acc += physics.turbulent_stress_acceleration(m_j, s.R, s.inverse_rho, R_j, inverse_rho_j, grad_c)
         if ti.static(self.terms.artificial_viscosity):
@@ -212,10 +220,12 @@ class _Momentum(_RateTask):
             # the jump between the two sides' linear reconstructions at the midpoint
             # (v_j = v_i - G x_ij on a linear field), so waves see almost no dissipation
             jump -= 0.5 * (s.G + fl.grad_v[j]) @ x_ij
+        m_j = fl.mass[j]
+        reciprocal = rt.viscous_reciprocal(s.rho, rho_j, r2, True)
         s.acc += rt.pair_acceleration(s, x_ij, r2, grad_w, v_j, jump, rho_j, fl.inverse_rho[j], fl.p[j],
-                                      fl.mass[j], R_j, L_j)
+                                      m_j, R_j, L_j, reciprocal)
         if ti.static(rt.terms.hyperviscosity):
-            k = physics.laplacian_weight(fl.mass[j], s.rho, rho_j, x_ij, grad_w, softened)
+            k = physics.laplacian_weight(m_j, x_ij, grad_w, reciprocal)
             s.acc += physics.hyperviscosity(rt.nu4, k, fl.laplacian_v[i], fl.laplacian_v[j])
 
     @ti.func
@@ -235,6 +245,7 @@ class _Momentum(_RateTask):
             # fluid beside the wall (w.v = -that, Eq. 30), so the noise is damped, the shear not
             n = w.normal[b]
             jump += 2.0 * (w.v[b] - w.v[b].dot(n) * n)
-        s.acc += rt.pair_acceleration(s, x_ib, r2, grad_w, w.v[b], jump, w.rho[b], w.inverse_rho[b], w.p[b], w.mass[b],
-                                      s.R, s.L)
+        rho_b = w.rho[b]
+        s.acc += rt.pair_acceleration(s, x_ib, r2, grad_w, w.v[b], jump, rho_b, w.inverse_rho[b], w.p[b], w.mass[b],
+                                      s.R, s.L, rt.viscous_reciprocal(s.rho, rho_b, r2, False))
         s.acc += w.repulsion(b, x_ib, r2)

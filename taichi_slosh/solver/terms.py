@@ -39,15 +39,16 @@ def reverse_pressure_acceleration(m_j, p_i, inverse_rho_i, p_j, inverse_rho_j, c
 @ti.func
 def viscous_reciprocal(rho_i, rho_j, r2, h):
     """1 / ((rho_i + rho_j)(r^2 + 0.01 h^2)), the one division of the laminar and the
-    artificial viscosity of a pair."""
+    artificial viscosity and the Laplacian of a pair."""
     return 1.0 / ((rho_i + rho_j) * softened_square(r2, h))
 
 
 @ti.func
-def laminar_viscosity(m_j, nu, x_ij, v_ij, grad_w, reciprocal):
+def laminar_viscosity(nu, k_ij, v_ij):
     """Eq. (6), second term (Morris et al. 1997), 4 m_j (mu_i + mu_j) x_ij.grad W v_ij /
-    ((rho_i + rho_j)^2 (r^2 + 0.01 h^2)), with mu = rho nu: mu_i + mu_j = nu (rho_i + rho_j)."""
-    return 4.0 * m_j * nu * x_ij.dot(grad_w) * reciprocal * v_ij
+    ((rho_i + rho_j)^2 (r^2 + 0.01 h^2)), with mu = rho nu: nu lap v, the pair's share nu k v_ij with
+    k = laplacian_weight."""
+    return nu * k_ij * v_ij
 
 
 @ti.func
@@ -91,11 +92,12 @@ def density_diffusion(delta, h, c, V_j, rho_i, rho_j, hydrostatic_jump, x_ij, gr
 
 
 @ti.func
-def laplacian_weight(m_j, rho_i, rho_j, x_ij, grad_w, softened):
+def laplacian_weight(m_j, x_ij, grad_w, reciprocal):
     """k_ij / m_i of the Laplacian lap v_i = sum_j k_ij (v_i - v_j) / m_i (Morris et al. 1997),
-    k_ij = 4 m_i m_j / (rho_i + rho_j) x_ij . grad W / (r^2 + 0.01 h^2): symmetric in i and j, so
-    sum_i m_i u_i . lap w_i is symmetric in u and w, and never positive for u = w."""
-    return 4.0 * m_j / (rho_i + rho_j) * x_ij.dot(grad_w) * softened
+    k_ij = 4 m_i m_j / (rho_i + rho_j) x_ij . grad W / (r^2 + 0.01 h^2), with `reciprocal` =
+    viscous_reciprocal: symmetric in i and j, so sum_i m_i u_i . lap w_i is symmetric in u and w,
+    and never positive for u = w."""
+    return 4.0 * m_j * x_ij.dot(grad_w) * reciprocal
 
 
 @ti.func
