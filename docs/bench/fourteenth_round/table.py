@@ -1,7 +1,6 @@
 """The fourteenth round's tables (python table.py), printed by the eleventh round's script: G (the
 default) from the thirteenth round's JSON files, measured on that session's machine; H14 (the
 default at h = 1.4 dx) from H14*/accuracy.json beside this one."""
-import glob
 import os
 import runpy
 

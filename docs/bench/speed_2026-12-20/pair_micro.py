@@ -1,6 +1,6 @@
 # The momentum's pressure pair alone, 20k particles x 30 listed neighbours, one thread: what a pair costs
 # on this CPU outside the solver (LLVM vectorises it with 4-wide gathers).
-import taichi as ti, numpy as np, time
+import taichi as ti, numpy as np
 ti.init(arch=ti.cpu, default_fp=ti.f64, cpu_max_num_threads=1, kernel_profiler=True)
 n, cap, K = 20000, 85, 30
 x = ti.Vector.field(2, float, n); v = ti.Vector.field(2, float, n)

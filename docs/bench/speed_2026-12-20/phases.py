@@ -19,7 +19,5 @@ sim = ts.Simulation(tank(n, moving=True, **kw))
 for _ in range(5): sim.step()
 ti.profiler.clear_kernel_profiler_info()
 for _ in range(40): sim.step()
-import collections
-rec = ti.profiler.get_kernel_profiler_records() if hasattr(ti.profiler,"get_kernel_profiler_records") else None
 ti.profiler.print_kernel_profiler_info()
 print("phases:", [ (p.body.__name__ if hasattr(p.body,'__name__') else p.body, p.count) for p in sim.solver.phases])
