@@ -15,10 +15,13 @@ from typing import Any, Optional
 from .probe_kinds import KINDS
 
 KERNELS = ("wendland_c2", "cubic_spline")   # features.kernel (solver/kernel.py)
-# h / dx where numerics.h_factor is not set: the Wendland kernel's weight lies nearer its centre
-# than the cubic spline's, and at 1.3 dx it made the free mode 3.3% fast at 10 particles across
-# the depth (1.5 dx: 0.5%; docs/benchmarks.md, "Eleventh round")
-KERNEL_H_FACTOR = {"wendland_c2": 1.5, "cubic_spline": 1.3}
+# h / dx where numerics.h_factor is not set. The Wendland kernel's weight lies nearer its centre
+# than the cubic spline's: at 1.3 dx it made the free mode 3.3% fast at 10 particles across the
+# depth ("Eleventh round"). At 1.5 dx a row of the square start slides off under the hydrostatic
+# pressure (the lattice sum's stiffness changes sign with h / dx; it holds for 1.36-1.46 dx, most
+# firmly at 1.4): the still tank's bottom rows moved at 2.8e-3 sqrt(g h) after 10 s at 40
+# particles across the depth, 4.0e-4 at 1.4 dx (docs/benchmarks.md, "Fourteenth round")
+KERNEL_H_FACTOR = {"wendland_c2": 1.4, "cubic_spline": 1.3}
 
 
 class CaseError(ValueError):
@@ -220,7 +223,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
     # a continuity that is the rate of sum_j m_j W_ij (walls at rest), the renormalised
     # delta-SPH term (docs/benchmarks.md, "A consistent default"); the Wendland kernel at
-    # h = 1.5 dx, which keeps the lattice in order ("Eleventh round"); against the particle
+    # h = 1.4 dx, which keeps the lattice in order ("Eleventh" and "Fourteenth round"); against the particle
     # noise the correction alone lets grow, a (k h)^4 filter (hyperviscosity), which a wave
     # barely feels, instead of Monaghan's alpha, and a bulk viscosity for the fill's acoustic
     # mode, which puts the artificial c of Eq. (9) on the wall pressures: waves damped 2-2.5

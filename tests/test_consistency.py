@@ -150,7 +150,7 @@ def _still_lattice(**settings):
     hyperviscosity only where a test asks for them)."""
     settings.setdefault("bulk_viscosity", 0.0)
     settings.setdefault("hyperviscosity", 0.0)
-    settings.setdefault("h_factor", 1.3)   # the default's 1.5 dx leaves too few complete supports in this tank
+    settings.setdefault("h_factor", 1.3)   # a support smaller than the default's leaves more complete ones in this tank
     case = hydrostatic_case(preset="consistent", dx=0.02, t_end=0.01, **settings)
     case.fluid.viscosity = 0.0
     sim = ts.Simulation(case)

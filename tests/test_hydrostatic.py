@@ -142,3 +142,20 @@ def test_the_side_walls_rows_stand_level_with_the_fill_beside_them(wave):
         gaps = np.diff(heights[below - 1:])
         assert gaps[1:].max() - gaps[1:].min() < 1e-12   # even above the surface
         assert heights[-1] + gaps[-1] / 2 == pytest.approx(top_of_tank, abs=1e-12)
+
+
+def test_the_default_holds_the_bottom_rows_of_a_fine_still_tank():
+    """At 40 particles across the depth the square start's bottom rows slid sideways under the
+    hydrostatic pressure with the Wendland kernel at h = 1.5 dx, e-folding every 0.11 s: |v_x|
+    rms 1.7e-3 sqrt(g H) at 0.5 s (the lattice sum of test_terms' row-sliding test is positive
+    there). At the default's h / dx the rows are held (4.7e-5; docs/benchmarks.md,
+    "Fourteenth round")."""
+    dx = H / 40
+    sim = ts.Simulation(hydrostatic_case("consistent", dx=dx, t_end=0.5))
+    start = sim.positions()
+    sim.advance_to(0.5)
+    v = sim.velocities() / np.sqrt(G * H)
+    for row in range(3):
+        in_row = np.abs(start[:, 1] - (row + 0.5) * dx) < 0.25 * dx
+        assert in_row.sum() > 70
+        assert np.sqrt(np.mean(v[in_row, 0] ** 2)) < 3e-4, row

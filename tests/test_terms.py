@@ -148,3 +148,20 @@ def test_kernel_is_normalised_and_its_derivative_is_its_slope(kind):
     v = out.to_numpy()
     np.testing.assert_allclose(v[:, 0], kernel.value_np(radii.to_numpy()), rtol=1e-12)
     np.testing.assert_allclose(v[:, 1], v[:, 2], rtol=1e-6, atol=1e-9 * np.abs(v[:, 1]).max())
+
+
+def test_the_default_kernel_holds_the_square_start_against_a_row_sliding():
+    """Under the hydrostatic pressure a row of the square start that slides sideways as a whole
+    meets a lattice sum of d2W/dx2 (kernel.row_sliding_stiffness), whose sign changes with h / dx.
+    Where it pushes the row on, the still tank's bottom rows slid at exp(sqrt(K g / dx) t): the
+    Wendland kernel at 1.5 dx, K = +0.066, an e-folding time of 0.11 s at 40 particles across
+    the depth, as the solver showed (docs/benchmarks.md, "Fourteenth round")."""
+    from taichi_slosh.solver.kernel import SmoothingKernel
+    case = hydrostatic_case(preset="consistent", dx=0.0075)
+    kernel = SmoothingKernel.for_case(case)
+    for row in (0, 1, 2, 20):
+        assert kernel.row_sliding_stiffness(0.0075, row=row) < -0.05
+    # the sum the solver's growth rate confirmed, and the kernels it tells apart
+    assert SmoothingKernel("wendland_c2", 1.5).row_sliding_stiffness(1.0) == pytest.approx(0.066, abs=2e-3)
+    assert SmoothingKernel("wendland_c2", 1.3).row_sliding_stiffness(1.0) > 0.5
+    assert SmoothingKernel("cubic_spline", 1.3).row_sliding_stiffness(1.0) < -4.0

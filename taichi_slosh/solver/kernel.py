@@ -1,11 +1,12 @@
 """The smoothing kernels, support 2h, in two dimensions (the terms, walls and probes are
 written for 2D):
 - `wendland_c2` (Wendland 1995): W = 7 / (4 pi h^2) (1 - q/2)^4 (2q + 1), the default's, at
-  h = 1.5 dx. Its Fourier transform is positive, so it resists the pairing and clumping that the
-  cubic spline allows (Dehnen & Aly 2012): the lattice stays nearer its order, where the reverse
-  KGC's zero-order error is small (docs/benchmarks.md, "Eleventh round").
+  h = 1.4 dx (settings.KERNEL_H_FACTOR). Its Fourier transform is positive, so it resists the
+  pairing and clumping that the cubic spline allows (Dehnen & Aly 2012): the lattice stays
+  nearer its order, where the reverse KGC's zero-order error is small (docs/benchmarks.md,
+  "Eleventh round"). At 1.5 dx a row of the square start slid off under pressure ("Fourteenth round").
 - `cubic_spline` (Monaghan 1985), at h = 1.3 dx: the paper's, and the other presets'.
-On a square lattice, sum_j W_ij dx^2 is 1.0051 for the Wendland kernel at 1.5 dx and 0.99995 for
+On a square lattice, sum_j W_ij dx^2 is 1.0067 for the Wendland kernel at 1.4 dx and 0.99995 for
 the cubic spline at 1.3 dx (`lattice_sum`); the corrections and Shepard sums normalise it away."""
 import math
 
@@ -87,6 +88,39 @@ class SmoothingKernel:
         else:
             w = np.where(q < 1, 1 - 1.5 * q**2 + 0.75 * q**3, np.where(q < 2, 0.25 * (2 - q) ** 3, 0.0))
         return self.value_scale * w
+
+    def derivative_np(self, r):
+        """numpy twin of derivative."""
+        q = np.asarray(r, dtype=float) / self.h
+        if self.wendland:
+            dw = np.where(q < 2, -5 * q * (1 - 0.5 * q) ** 3, 0.0)
+        else:
+            dw = np.where(q < 1, -3 * q + 2.25 * q**2, np.where(q < 2, -0.75 * (2 - q) ** 2, 0.0))
+        return self.derivative_scale * dw
+
+    def row_sliding_stiffness(self, dx: float, row: int = 0, depth_rows: int = 40, wall_rows: int = 4) -> float:
+        """How the square start holds one fluid row (0 = the bottom one) sliding sideways as a
+        whole over the others, under the hydrostatic pressure of a fill depth_rows deep, with
+        wall_rows virtual rows below it that carry the same pressure: d a_x / d delta at
+        delta = 0, in units of g / dx, of the pressure pair -m_j (p_i + p_j) / rho^2 grad W.
+        It is a lattice sum of d2W/dx2, whose sign changes with h / dx. Negative: the row is held.
+        Positive: it slides off, as exp(sqrt(K g / dx) t) (docs/benchmarks.md, "Fourteenth round")."""
+        columns = np.arange(-(math.ceil(2 * self.h / dx) + 2), math.ceil(2 * self.h / dx) + 3) * dx
+        heights = np.concatenate([(np.arange(depth_rows) + 0.5) * dx, -(np.arange(wall_rows) + 0.5) * dx])
+        y_i = (row + 0.5) * dx
+        depth = depth_rows * dx
+        def acceleration(delta):
+            a = 0.0
+            for y_j in heights:
+                if y_j == y_i:
+                    continue
+                x_ij, y_ij = delta - columns, y_i - y_j
+                r = np.hypot(x_ij, y_ij)
+                # p / rho = g (depth - y), m_j / rho = dx^2
+                a -= np.sum((2 * depth - y_i - y_j) * dx**2 * self.derivative_np(r) * x_ij / r)
+            return a
+        step = 1e-4 * dx
+        return (acceleration(step) - acceleration(-step)) / (2 * step) * dx
 
     def lattice_sum(self, dx: float) -> float:
         """sum_j W_ij dx^2 over a full square lattice of spacing dx (1 for an exact partition of unity)."""
