@@ -47,22 +47,58 @@ def surge_elevation(length, depth, amplitude, period, phase, x, t, g=9.81):
     return -(s_dd * xc + (da * np.sin(k * xc)).sum(axis=-1)) / g
 
 
-def pitch_elevation(length, depth, amplitude, period, phase, centre_height, x, t, g=9.81):
-    """Steady linear elevation for theta = theta0 sin(omega t + phase) about the mid-length
-    point at height `centre_height` above the still surface."""
-    t = np.asarray(t, float)
-    xc = np.asarray(x, float) - length / 2
+def _pitch_modes(length, depth, period, centre_height, g):
+    """Each mode's amplitude a_n (eta = -sum c_n a_n sin(k_n x_c)) is the tilt plus a dynamic
+    part, a_n = theta + b_n, with b_n'' + w_n^2 b_n = K_n theta'', K_n = 1 + w_n^2 Q_n / g:
+    the one oscillator whose steady response is VALIDATION.md's. Returns k, w, c and the
+    steady gain a_n / theta at the forcing frequency."""
     k, w, c = _modes(length, depth, g)
     W = 2 * math.pi / period
     Q = centre_height - 2 / (k * np.sinh(k * depth))
     gain = (g * w**2 - 2 * g * W**2 - W**2 * w**2 * Q) / (g * (w**2 - W**2))
-    return -amplitude * np.sin(W * t + phase) * float((c * np.sin(k * xc) * gain).sum())
+    return k, w, c, gain
+
+
+def _pitch_free_amplitudes(length, depth, amplitude, period, phase, centre_height, t, g):
+    """The free modes a start from rest adds: the fluid level and at rest in the tank at
+    t = 0, so a_n(0) = a_n'(0) = 0, and the free part cancels the steady part's
+    gain (theta(0), theta'(0)). Returns k, c and a_n(t) of the free part, shape t + (modes,)."""
+    k, w, c, gain = _pitch_modes(length, depth, period, centre_height, g)
+    W = 2 * math.pi / period
+    theta_0, rate_0 = amplitude * math.sin(phase), amplitude * W * math.cos(phase)
+    t = np.asarray(t, float)[..., None]
+    return k, c, -gain * (theta_0 * np.cos(w * t) + rate_0 / w * np.sin(w * t))
+
+
+def pitch_elevation(length, depth, amplitude, period, phase, centre_height, x, t, g=9.81, from_rest=False):
+    """Linear elevation for theta = theta0 sin(omega t + phase) about the mid-length point at
+    height `centre_height` above the still surface: the steady response, and with
+    `from_rest` the free modes that a start from rest (level, at rest in the tank) adds."""
+    t = np.asarray(t, float)
+    xc = np.asarray(x, float) - length / 2
+    k, w, c, gain = _pitch_modes(length, depth, period, centre_height, g)
+    W = 2 * math.pi / period
+    eta = -amplitude * np.sin(W * t + phase) * float((c * np.sin(k * xc) * gain).sum())
+    if from_rest:
+        k, c, free = _pitch_free_amplitudes(length, depth, amplitude, period, phase, centre_height, t, g)
+        eta = eta - (c * np.sin(k * xc) * free).sum(axis=-1)
+    return eta
+
+
+def pitch_start_pressure(length, depth, amplitude, period, phase, centre_height, x, y, t, g=9.81, rho=1000.0):
+    """The pressure at (x, y) (y from the bottom) of the free modes a start from rest adds to
+    the steady pitch response: rho g eta_n cosh(k_n y) / cosh(k_n h) for each mode's
+    free elevation eta_n, as for a standing wave. At 4 degrees in the 0.92 m tank it is 38 Pa at
+    P1 and 44 Pa at P2, at the first mode's frequency: 12-14% of the steady swing."""
+    xc = np.asarray(x, float) - length / 2
+    k, c, free = _pitch_free_amplitudes(length, depth, amplitude, period, phase, centre_height, t, g)
+    return rho * g * (-c * np.sin(k * xc) * free * np.cosh(k * y) / np.cosh(k * depth)).sum(axis=-1)
 
 
 def wave_elevation(case: Case, x: float, t) -> np.ndarray | None:
     """Linear-theory elevation at x over times t for the cases it applies to, else None:
     a single full-length still fill without baffles, either at rest (a standing wave of its
-    initial mode, or zero), under surge (transient), or pitched about mid-length (steady)."""
+    initial mode, or zero), under surge or pitched about mid-length (both from rest)."""
     if len(case.fluid_blocks) != 1 or case.baffles:
         return None
     b = case.fluid_blocks[0]
@@ -86,7 +122,7 @@ def wave_elevation(case: Case, x: float, t) -> np.ndarray | None:
         return surge_elevation(L, h, s.amplitude, s.period, s.phase, x, t, g)
     if m.pitch is not None and m.surge is None and abs(m.centre[0] - L / 2) < 1e-9:
         p = m.pitch
-        return pitch_elevation(L, h, p.amplitude, p.period, p.phase, m.centre[1] - h, x, t, g)
+        return pitch_elevation(L, h, p.amplitude, p.period, p.phase, m.centre[1] - h, x, t, g, from_rest=True)
     return None
 
 

@@ -43,3 +43,45 @@ def test_a_released_column_rings_at_the_acoustic_frequency_and_a_bulk_viscosity_
     _, _, damped = _released_column(bulk_viscosity=1.5)
     late = t >= 0.15
     assert damped[late].std() < 0.3 * ringing[late].std()
+
+
+PITCH_TANK = dict(length=0.92, depth=0.465, amplitude=math.radians(4.0), period=math.pi, centre_height=0.31 - 0.465)
+
+
+def test_a_pitch_from_rest_starts_level_and_at_rest_in_the_tank():
+    from taichi_slosh.theory import pitch_elevation
+    for phase in (math.pi, 0.7):
+        for x in (0.05, 0.3, 0.87):
+            eta = pitch_elevation(**PITCH_TANK, phase=phase, x=x, t=np.array([0.0, 1e-7, 2e-7]), from_rest=True)
+            assert abs(eta[0]) < 1e-12
+            assert abs((eta[1] - eta[0]) / 1e-7) < 1e-6    # d eta / dt, m/s
+    # the steady response alone starts moving
+    steady = pitch_elevation(**PITCH_TANK, phase=math.pi, x=0.87, t=np.array([0.0, 1e-7]))
+    assert abs((steady[1] - steady[0]) / 1e-7) > 0.03   # 0.059 m/s
+
+
+def test_a_pitch_about_a_far_centre_from_rest_is_the_surge_from_rest():
+    """Turning by A / Z about a point Z below moves the tank by S = -theta Z: as Z grows the
+    pitch's oscillator (K_n = 1 + w_n^2 Q_n / g, from the steady gain) and its start from rest
+    must give VALIDATION.md's transient surge formula, derived independently."""
+    from taichi_slosh.theory import pitch_elevation, surge_elevation
+    t = np.linspace(0.0, 5.0, 51)
+    for phase in (0.0, 1.0):
+        surge = surge_elevation(1.73, 0.6, -0.005, 1.3, phase, 0.05, t)
+        pitch = pitch_elevation(1.73, 0.6, 0.005 / 1e5, 1.3, phase, -1e5, 0.05, t, from_rest=True)
+        assert np.abs(pitch - surge).max() < 1e-3 * np.abs(surge).max()
+        steady = pitch_elevation(1.73, 0.6, 0.005 / 1e5, 1.3, phase, -1e5, 0.05, t)
+        assert np.abs(steady - surge).max() > 0.1 * np.abs(surge).max()   # the free modes matter
+
+
+def test_the_start_pressure_at_the_surface_is_rho_g_times_the_free_elevation():
+    from taichi_slosh.theory import pitch_elevation, pitch_start_pressure
+    t = np.linspace(0.0, 6.0, 61)
+    for x in (0.92, 0.6):
+        free = (pitch_elevation(**PITCH_TANK, phase=math.pi, x=x, t=t, from_rest=True)
+                - pitch_elevation(**PITCH_TANK, phase=math.pi, x=x, t=t))
+        p = pitch_start_pressure(**PITCH_TANK, phase=math.pi, x=x, y=0.465, t=t)
+        np.testing.assert_allclose(p, 1000.0 * 9.81 * free, atol=1e-9)
+        # deeper, the first mode's share falls as cosh(k y) / cosh(k h)
+        deep = pitch_start_pressure(**PITCH_TANK, phase=math.pi, x=x, y=0.06, t=t)
+        assert 0.3 < np.abs(deep).max() / np.abs(p).max() < 0.5

@@ -24,8 +24,10 @@ Problems:
   pitch_4deg    pitch_pressure_4deg (0.92 m tank, 75% fill, 4 deg at 2 rad/s, 10 s): the worst
                 of P1 and P2's |amplitude / linear theory - 1| (VALIDATION.md 2: 327 and 323 Pa),
                 with their means against rho g depth and the residual after the fit / amplitude:
-                in all, below and above half the fill's acoustic mode c / (4 depth), and as
-                noise, once the first mode's free oscillation (excited by the start) is fitted too
+                in all, below and above half the fill's acoustic mode c / (4 depth), as noise,
+                once the first mode's free oscillation (excited by the start) is fitted too, and
+                from rest: against the steady swing plus the free modes that linear theory
+                gives for a start from rest (theory.pitch_start_pressure), nothing else fitted
   pitch_8deg    pitch_pressure_8deg, the same against twice the 4-degree linear swing (VALIDATION.md 2)
 
 Every row also carries the end state's density consistency (p99 of |sum_j m_j W_ij / rho_i
@@ -59,7 +61,7 @@ import taichi_slosh as ts  # noqa: E402
 from taichi_slosh.settings import (Case, FluidBlock, Harmonic, Motion, Numerics, Probe, Tank,  # noqa: E402
                                    apply_overrides)
 from taichi_slosh.theory import (acoustic_frequency, fitted_wave, natural_frequency, numerical_viscosity,  # noqa: E402
-                                 split_bands, wave_elevation)
+                                 pitch_start_pressure, split_bands, wave_elevation)
 
 RHO, G = 1000.0, 9.81
 
@@ -176,6 +178,14 @@ def _pitch(case_name, n_depth, scale):
             with_mode = np.column_stack([A] + [f(omega_1 * t[k]) * t[k] ** e for e in (0, 1) for f in (np.sin, np.cos)])
             c_mode, *_ = np.linalg.lstsq(with_mode, p[k], rcond=None)
             out[f"{name}_noise"] = float(np.std(p[k] - with_mode @ c_mode) / amplitude)
+            # against linear theory from rest, nothing fitted but the steady swing: the start's
+            # free modes are theory.pitch_start_pressure (38 / 44 Pa at P1 / P2, 4 degrees)
+            probe = next(pr for pr in case.probes if pr.name == name)
+            motion = case.motion.pitch
+            free = pitch_start_pressure(case.tank.length, depth, motion.amplitude, motion.period, motion.phase,
+                                        case.motion.centre[1] - depth, probe.x, probe.y, t[k], case.fluid.gravity, RHO)
+            c_rest, *_ = np.linalg.lstsq(A, p[k] - free, rcond=None)
+            out[f"{name}_residual_from_rest"] = float(np.std(p[k] - free - A @ c_rest) / amplitude)
         out["error"] = max(abs(out["P1_amplitude_error"]), abs(out["P2_amplitude_error"]))
         return out
     return case, error
