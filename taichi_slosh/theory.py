@@ -59,15 +59,14 @@ def _pitch_modes(length, depth, period, centre_height, g):
     return k, w, c, gain
 
 
-def _pitch_free_amplitudes(length, depth, amplitude, period, phase, centre_height, t, g):
-    """The free modes a start from rest adds: the fluid level and at rest in the tank at
-    t = 0, so a_n(0) = a_n'(0) = 0, and the free part cancels the steady part's
-    gain (theta(0), theta'(0)). Returns k, c and a_n(t) of the free part, shape t + (modes,)."""
-    k, w, c, gain = _pitch_modes(length, depth, period, centre_height, g)
+def _pitch_free_amplitudes(w, gain, amplitude, period, phase, t):
+    """The free modes a start from rest adds (w, gain from _pitch_modes): the fluid level and
+    at rest in the tank at t = 0, so a_n(0) = a_n'(0) = 0, and the free part cancels the steady
+    part's gain (theta(0), theta'(0)). Returns a_n(t) of the free part, shape t + (modes,)."""
     W = 2 * math.pi / period
     theta_0, rate_0 = amplitude * math.sin(phase), amplitude * W * math.cos(phase)
     t = np.asarray(t, float)[..., None]
-    return k, c, -gain * (theta_0 * np.cos(w * t) + rate_0 / w * np.sin(w * t))
+    return -gain * (theta_0 * np.cos(w * t) + rate_0 / w * np.sin(w * t))
 
 
 def pitch_elevation(length, depth, amplitude, period, phase, centre_height, x, t, g=9.81, from_rest=False):
@@ -77,11 +76,11 @@ def pitch_elevation(length, depth, amplitude, period, phase, centre_height, x, t
     t = np.asarray(t, float)
     xc = np.asarray(x, float) - length / 2
     k, w, c, gain = _pitch_modes(length, depth, period, centre_height, g)
+    shape = c * np.sin(k * xc)
     W = 2 * math.pi / period
-    eta = -amplitude * np.sin(W * t + phase) * float((c * np.sin(k * xc) * gain).sum())
+    eta = -amplitude * np.sin(W * t + phase) * float((shape * gain).sum())
     if from_rest:
-        k, c, free = _pitch_free_amplitudes(length, depth, amplitude, period, phase, centre_height, t, g)
-        eta = eta - (c * np.sin(k * xc) * free).sum(axis=-1)
+        eta = eta - (shape * _pitch_free_amplitudes(w, gain, amplitude, period, phase, t)).sum(axis=-1)
     return eta
 
 
@@ -91,7 +90,8 @@ def pitch_start_pressure(length, depth, amplitude, period, phase, centre_height,
     free elevation eta_n, as for a standing wave. At 4 degrees in the 0.92 m tank it is 38 Pa at
     P1 and 44 Pa at P2, at the first mode's frequency: 12-14% of the steady swing."""
     xc = np.asarray(x, float) - length / 2
-    k, c, free = _pitch_free_amplitudes(length, depth, amplitude, period, phase, centre_height, t, g)
+    k, w, c, gain = _pitch_modes(length, depth, period, centre_height, g)
+    free = _pitch_free_amplitudes(w, gain, amplitude, period, phase, t)
     return rho * g * (-c * np.sin(k * xc) * free * np.cosh(k * y) / np.cosh(k * depth)).sum(axis=-1)
 
 

@@ -147,6 +147,7 @@ def test_kernel_is_normalised_and_its_derivative_is_its_slope(kind):
     evaluate()
     v = out.to_numpy()
     np.testing.assert_allclose(v[:, 0], kernel.value_np(radii.to_numpy()), rtol=1e-12)
+    np.testing.assert_allclose(v[:, 1], kernel.derivative_np(radii.to_numpy()), rtol=1e-12)
     np.testing.assert_allclose(v[:, 1], v[:, 2], rtol=1e-6, atol=1e-9 * np.abs(v[:, 1]).max())
 
 
@@ -160,7 +161,7 @@ def test_the_default_kernel_holds_the_square_start_against_a_row_sliding():
     case = hydrostatic_case(preset="consistent", dx=0.0075)
     kernel = SmoothingKernel.for_case(case)
     for row in (0, 1, 2, 20):
-        assert kernel.row_sliding_stiffness(0.0075, row=row) < -0.05
+        assert kernel.row_sliding_stiffness(case.numerics.dx, row=row) < -0.05
     # the sum the solver's growth rate confirmed, and the kernels it tells apart
     assert SmoothingKernel("wendland_c2", 1.5).row_sliding_stiffness(1.0) == pytest.approx(0.066, abs=2e-3)
     assert SmoothingKernel("wendland_c2", 1.3).row_sliding_stiffness(1.0) > 0.5

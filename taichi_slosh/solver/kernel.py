@@ -105,7 +105,8 @@ class SmoothingKernel:
         delta = 0, in units of g / dx, of the pressure pair -m_j (p_i + p_j) / rho^2 grad W.
         It is a lattice sum of d2W/dx2, whose sign changes with h / dx. Negative: the row is held.
         Positive: it slides off, as exp(sqrt(K g / dx) t) (docs/benchmarks.md, "Fourteenth round")."""
-        columns = np.arange(-(math.ceil(2 * self.h / dx) + 2), math.ceil(2 * self.h / dx) + 3) * dx
+        reach = math.ceil(2 * self.h / dx) + 2   # columns beyond the support on either side
+        columns = np.arange(-reach, reach + 1) * dx
         heights = np.concatenate([(np.arange(depth_rows) + 0.5) * dx, -(np.arange(wall_rows) + 0.5) * dx])
         y_i = (row + 0.5) * dx
         depth = depth_rows * dx
