@@ -23,13 +23,25 @@ walk's to round-off (1e-15 relative). It also keeps each pair's dW/dr / r: the p
 move between the first pass and the momentum pass, which then skips a root, a division and the
 kernel's branch per pair (0.64 ms against 1.03 ms at 3k particles on one thread). A particle
 with more neighbours than the list holds walks instead.
+
+A momentum whose pair term is antisymmetric (m_i a_i from j = -m_j a_j from i) goes through
+`each_listed_antisymmetric`: each fluid pair of two listed particles is computed once, by the
+lower index, which adds the upper one's share to its acceleration there and then. The list is
+symmetric (a pair is r2 < (2h)^2 both ways, bit for bit, and both walk the cells within SPAN
+of each other's clamped cell), and the particles are sorted by cell, x-major: the upper
+partners of a particle in cell column c lie in columns c to c + SPAN. So the step runs the
+momentum in stripes of STRIPE >= SPAN columns, the even stripes and then the odd ones: a
+stripe writes only to itself and the next, one worker runs a stripe in index order, and the
+sums come out the same whichever thread ran what.
 """
 import math
 
 import taichi as ti
 
+from .grid import SPAN
 from .kernel import softened_inverse_square
 
+STRIPE = SPAN   # cell columns per stripe of the antisymmetric momentum (at least SPAN)
 LIST_CAPACITY_FACTOR = 3.0   # list room, in neighbours of a regular lattice: compression, clumps
 
 
@@ -96,17 +108,49 @@ class Neighbours:
         self._each_listed(i, task, state, False)
 
     @ti.func
+    def listed(self, i):
+        return self.count[i] <= self.capacity
+
+    @ti.func
+    def each_listed_antisymmetric(self, i, task: ti.template(), state: ti.template()):
+        """`each_listed` for a task whose fluid pair term is antisymmetric, run stripe by
+        stripe (module docstring): the task defines `fluid_pair_term(i, j, x_ij, r2, grad_w,
+        softened, state)`, which returns P_ij with a_i = sum_j m_j P_ij and P_ji = -P_ij. A
+        pair with a listed j > i adds -m_i P_ij to fluid.acc[j] there and then; one with a
+        listed j < i is left out (j added it). fluid.acc must be zero before the first stripe."""
+        x = self.fluid.x[i]
+        listed = self.listed(i)
+        split = self.fluid_count[i]
+        self._visit(self.fluid_grid, self.fluid.x, i, x, task, state, False, listed, 0, split, False, True)
+        self._visit(self.wall_grid, self.walls.x, i, x, task, state, True, listed, split, self.count[i], False,
+                    False)
+
+    def stripes(self) -> int:
+        """Stripes of STRIPE cell columns over the fluid grid (each_listed_antisymmetric)."""
+        return (self.fluid_grid.shape[0] + STRIPE - 1) // STRIPE
+
+    @ti.func
+    def stripe_range(self, stripe):
+        """The first and one past the last fluid particle of a stripe."""
+        g = self.fluid_grid
+        first = ti.min(stripe * STRIPE, g.shape[0]) * g.shape[1]
+        last = ti.min((stripe + 1) * STRIPE, g.shape[0]) * g.shape[1]
+        return g.start[first], g.start[last]
+
+    @ti.func
     def _each_listed(self, i, task: ti.template(), state: ti.template(), recording: ti.template()):
         ti.static_assert(not task.includes_self, "the list holds no self pairs")
         x = self.fluid.x[i]
         listed = self.count[i] <= self.capacity
         split = self.fluid_count[i]
-        self._visit(self.fluid_grid, self.fluid.x, i, x, task, state, False, listed, 0, split, recording)
-        self._visit(self.wall_grid, self.walls.x, i, x, task, state, True, listed, split, self.count[i], recording)
+        self._visit(self.fluid_grid, self.fluid.x, i, x, task, state, False, listed, 0, split, recording, False)
+        self._visit(self.wall_grid, self.walls.x, i, x, task, state, True, listed, split, self.count[i], recording,
+                    False)
 
     @ti.func
     def _visit(self, grid: ti.template(), points: ti.template(), i, x, task: ti.template(),
-               state: ti.template(), virtual: ti.template(), listed, first, last, recording: ti.template()):
+               state: ti.template(), virtual: ti.template(), listed, first, last, recording: ti.template(),
+               antisymmetric: ti.template()):
         """Slots first..last of the list as one column, or the cell walk: one loop, so each
         task is compiled in once (a second copy for the walk cost start-up time)."""
         cell = grid.cell_coords(x)
@@ -129,6 +173,9 @@ class Neighbours:
                     if ti.static(virtual):
                         if visit:
                             visit = self.walls.faces(j, x)
+                elif ti.static(antisymmetric):
+                    if j < i:
+                        visit = not self.listed(j)   # a listed j < i has added this pair
                 if visit:
                     # dW/dr / r: computed by the recording pass (and a walk), listed for the passes after it
                     factor, softened = 0.0, 0.0
@@ -141,7 +188,14 @@ class Neighbours:
                         else:
                             factor = self.gradient_factor[i, k]
                             softened = softened_inverse_square(r2, self.h)   # compiled out where unused
-                    self._hand(i, j, x_ij, r2, factor, softened, task, state, virtual)
+                    if ti.static(antisymmetric):
+                        term = task.fluid_pair_term(i, j, x_ij, r2, factor * x_ij, softened, state)
+                        state.acc += self.fluid.mass[j] * term
+                        if listed and j > i:
+                            if self.listed(j):   # a plain store: this stripe is j's one writer now
+                                self.fluid.acc[j] = self.fluid.acc[j] - self.fluid.mass[i] * term
+                    else:
+                        self._hand(i, j, x_ij, r2, factor, softened, task, state, virtual)
 
     @ti.func
     def _hand(self, i, j, x_ij, r2, factor, softened, task: ti.template(), state: ti.template(),
@@ -192,3 +246,4 @@ class Neighbours:
                         if ti.static(hasattr(task, "fluid_gradient")):
                             factor, softened = self.kernel.gradient_factor_and_softened(r2)
                         self._hand(i, j, x_ij, r2, factor, softened, task, state, virtual)
+

@@ -81,6 +81,14 @@ class TermSet:
         return self.turbulence or self.reconstructed_jump
 
     @property
+    def antisymmetric_momentum(self) -> bool:
+        """Whether every fluid pair term of the momentum is antisymmetric (m_i a_i from j =
+        -m_j a_j from i), so that each pair can be computed once: the reverse KGC or none
+        in the pressure, and no L_i in the Reynolds stresses (the paper's KGC, `improved`)."""
+        corrected = self.kgc or self.reverse_kgc
+        return (self.reverse_kgc or not self.kgc) and not (self.turbulence and corrected)
+
+    @property
     def gradients(self) -> bool:
         """Whether a step needs the gradient pass (L_i, grad v, grad rho)."""
         return self.correction_matrix or self.velocity_gradient or self.hyperviscosity

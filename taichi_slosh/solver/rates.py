@@ -76,6 +76,8 @@ class Rates:
         fl = self.fluid_set
         fl.set_density(i, fl.rho[i] + dt * fl.drho[i])
         fl.p[i] = self.momentum_pressure(i)
+        if ti.static(self.terms.antisymmetric_momentum):
+            fl.acc[i] = ti.Vector.zero(float, DIM)   # the momentum's stripes add into it
 
     # ---------------------------------------------------------------- Eq. (5)
     @ti.func
@@ -121,8 +123,13 @@ class Rates:
             s.R = fl.R[i]
         if ti.static(self.terms.reconstructed_jump):
             s.G = fl.grad_v[i]
-        pairs.each_listed(i, self.momentum, s)
-        fl.acc[i] = s.acc + self.body_force(x_i, v_i, frame)
+        if ti.static(self.terms.antisymmetric_momentum):
+            # by stripes: the lower partners have added their shares to acc_i (update_density zeroed it)
+            pairs.each_listed_antisymmetric(i, self.momentum, s)
+            fl.acc[i] = fl.acc[i] + s.acc + self.body_force(x_i, v_i, frame)
+        else:
+            pairs.each_listed(i, self.momentum, s)
+            fl.acc[i] = s.acc + self.body_force(x_i, v_i, frame)
 
     @ti.func
     def add_continuity(self, s: ti.template(), m_j, v_ij, grad_w):
@@ -205,7 +212,8 @@ class _Momentum(_RateTask):
     """Takes grad W from the pair list (Neighbours.gradient_factor)."""
 
     @ti.func
-    def fluid_gradient(self, i, j, x_ij, r2, grad_w, softened, s: ti.template()):
+    def fluid_pair_term(self, i, j, x_ij, r2, grad_w, softened, s: ti.template()):
+        """P_ij, with a_i = sum_j m_j P_ij; P_ji = -P_ij where terms.antisymmetric_momentum."""
         rt, fl = self.rates, self.rates.fluid_set
         rho_j = fl.rho[j]
         R_j = ti.Matrix.zero(float, DIM, DIM)
@@ -220,13 +228,17 @@ class _Momentum(_RateTask):
             # the jump between the two sides' linear reconstructions at the midpoint
             # (v_j = v_i - G x_ij on a linear field), so waves see almost no dissipation
             jump -= 0.5 * (s.G + fl.grad_v[j]) @ x_ij
-        m_j = fl.mass[j]
         reciprocal = rt.viscous_reciprocal(s.rho, rho_j, r2, True)
-        s.acc += rt.pair_acceleration(s, x_ij, r2, grad_w, v_j, jump, rho_j, fl.inverse_rho[j], fl.p[j],
-                                      m_j, R_j, L_j, reciprocal)
+        term = rt.pair_acceleration(s, x_ij, r2, grad_w, v_j, jump, rho_j, fl.inverse_rho[j], fl.p[j],
+                                    1.0, R_j, L_j, reciprocal)
         if ti.static(rt.terms.hyperviscosity):
-            k = physics.laplacian_weight(m_j, x_ij, grad_w, reciprocal)
-            s.acc += physics.hyperviscosity(rt.nu4, k, fl.laplacian_v[i], fl.laplacian_v[j])
+            k = physics.laplacian_weight(1.0, x_ij, grad_w, reciprocal)
+            term += physics.hyperviscosity(rt.nu4, k, fl.laplacian_v[i], fl.laplacian_v[j])
+        return term
+
+    @ti.func
+    def fluid_gradient(self, i, j, x_ij, r2, grad_w, softened, s: ti.template()):
+        s.acc += self.rates.fluid_set.mass[j] * self.fluid_pair_term(i, j, x_ij, r2, grad_w, softened, s)
 
     @ti.func
     def virtual_gradient(self, i, b, x_ib, r2, grad_w, softened, s: ti.template()):

@@ -9,7 +9,7 @@ symplectically:
       drho(x, v)                                 (Eq. 5, delta-SPH)
     rho += dt drho
     virtual particle values again                walls      (new density and pressure)
-    a(x, rho, v) over the listed pairs           momentum   (Eq. 6, 24-28)
+    a(x, rho, v) over the listed pairs           momentum   (Eq. 6, 24-28; an antisymmetric pair once, by stripes)
     v += dt/2 a                                  kick       (+ max |v|, |a|, finiteness)
     every N steps: Shepard density               (Eq. 10-11)
 Evaluating the pressure with a density that lags the positions (the usual one-evaluation
@@ -115,7 +115,12 @@ class Solver:
         phases += self._wall_values(for_momentum=False)
         phases += [Phase(self._first_pass, n), Phase(self._density_update, n, LIGHT_BLOCK)]
         phases += self._wall_values(for_momentum=True)
-        phases += [Phase(self._momentum, n), Phase(self._kick, n, LIGHT_BLOCK),
+        if self.terms.antisymmetric_momentum:   # each pair once, by stripes (pairs.each_listed_antisymmetric)
+            stripes = self.pairs.stripes()
+            phases += [Phase(self._momentum_stripe, (stripes + 1 - colour) // 2, 1, param=colour) for colour in (0, 1)]
+        else:
+            phases += [Phase(self._momentum, n)]
+        phases += [Phase(self._kick, n, LIGHT_BLOCK),
                    Phase(self._kick_maxima, (n + STATUS_BLOCK - 1) // STATUS_BLOCK, LIGHT_BLOCK // STATUS_BLOCK)]
         if self.terms.density_correction:
             phases += [Phase(self._shepard_density, n), Phase(self._shepard_copy, n, LIGHT_BLOCK)]
@@ -183,6 +188,12 @@ class Solver:
     @ti.func
     def _momentum(self, i, args):
         self.rates.acceleration(i, self.pairs, args.frame)
+
+    @ti.func
+    def _momentum_stripe(self, k, args, colour):
+        first, last = self.pairs.stripe_range(2 * k + colour)
+        for i in range(first, last):
+            self.rates.acceleration(i, self.pairs, args.frame)
 
     @ti.func
     def flag(self, code, i):
