@@ -139,3 +139,23 @@ def test_the_step_gives_the_same_bits_with_plain_loops(monkeypatch):
 
     for phased, plain in zip(state(True), state(False)):
         assert np.array_equal(phased, plain)
+
+
+def test_the_antisymmetric_momentum_computes_each_pair_once_and_gives_the_full_sums(monkeypatch):
+    """The default's momentum runs by stripes, each fluid pair once with its reaction added to
+    the partner, and gives the accelerations that every particle summing all its own pairs
+    gives. The stripe phases cover every particle: one left out would keep its zeroed
+    acceleration plus its partners' shares only."""
+    from taichi_slosh.solver.particles import TermSet
+
+    def accelerations(antisymmetric):
+        monkeypatch.setattr(TermSet, "antisymmetric_momentum", property(lambda self: antisymmetric))
+        sim = ts.Simulation(surge_case(dx=0.04, t_end=0.1, preset="consistent"))
+        stripes = [p for p in sim.solver.phases if getattr(p.body, "__name__", "") == "_momentum_stripe"]
+        assert len(stripes) == (2 if antisymmetric else 0)
+        sim.run()
+        order = np.argsort(sim.solver.fluid.pid.to_numpy())
+        return sim.solver.fluid.acc.to_numpy()[order]
+
+    once, both_sides = accelerations(True), accelerations(False)
+    assert np.abs(once - both_sides).max() <= 1e-10 * np.abs(both_sides).max()
