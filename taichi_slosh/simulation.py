@@ -42,11 +42,10 @@ def solver_fields(root) -> dict:
     return found
 
 
-# dt <= this h^2 / zeta for the bulk viscosity: zeta dt / h^2 = 0.6 (beta 1.5 at CFL 0.4) held in
-# every bench and registry case and 1.2 in a released column; 1.35 (the surge at CFL 0.9) threw
-# a particle out at 0.19 s, and 2.4 blew the column up (benchmarks.md, seventh round). At the
-# default CFL it never binds: c + max |v| > c
-BULK_STEP_FACTOR = 0.6
+# a launch takes as many steps as make about this many particle-steps (at most step.MAX_STEPS):
+# its fixed cost (the launch, the threads' wake) was 13-30% of a step at 3k-20k particles
+# (benchmarks.md, "Speed, 2026-12-20 (twelfth session)"); larger clouds take one step a launch
+PARTICLE_STEPS_PER_LAUNCH = 50_000
 
 class SimulationUnstable(RuntimeError):
     """The state turned non-finite or a particle left the fluid's domain."""
@@ -74,21 +73,42 @@ class Simulation:
         self.listeners: list[Callable] = []   # called as f(sim, event) for "probe"/"snapshot"
         self._next_probe = 0.0
         self._next_snapshot = 0.0
+        self._stop_by = math.inf
         self.wall_time = 0.0
         from .solver import status
-        self._status_vector = np.zeros(status.SLOTS)   # the step writes its status vector here
+        from .solver.step import REPORT_SLOTS
+        self._report = np.zeros(REPORT_SLOTS)   # Solver.advance writes its report here
+        self._status_vector = self._report[:status.SLOTS]
+        n = self.solver.fluid.n
+        self._steps_per_launch = max(1, min(self.solver.steps_per_launch, PARTICLE_STEPS_PER_LAUNCH // max(n, 1)))
         self._evaluate()                       # rates at t = 0 (compiles the kernels)
         self._centre0 = self.centre_of_mass()
         self.setup_time = time.perf_counter() - t0
 
     # ------------------------------------------------------------------ stepping
-    def _advance(self, dt: float, shepard: bool) -> None:
+    def _advance(self, steps: int, t_stop: float, t_end: float, dt: float = -1.0, count: bool = True) -> None:
+        """Up to `steps` steps in one launch, stopping after the first that ends at or past
+        t_stop (Solver.advance); dt >= 0 fixes the first step's (refresh: 0), else each is
+        the last step's bound, clipped to t_end. count: the steps are the run's (a refresh's
+        are not: no time passes, no Shepard filter)."""
         from .solver.frame import frame_at
         from .solver.status import StepStatus
-        self.solver.advance(dt, *frame_at(self.case, self.t), int(shepard), self._status_vector)
+        from .solver import status
+        frame = (0.0, 0.0, 0.0, 0.0)
+        if not self.solver.motion.available:   # the host's frame: one step a launch
+            steps = 1
+            if dt < 0:
+                dt = min(self.dt, t_end - self.t)
+            frame = frame_at(self.case, self.t + dt)
+        self.solver.advance(steps, self.t, t_stop, t_end, dt, self.steps + 1 if count else 0, *frame, self._report)
+        done = int(self._report[status.SLOTS + 1])
+        if count:
+            for k in range(done):   # the same sums as the kernel's clock
+                self.t += float(self._report[status.SLOTS + 2 + k])
+            self.steps += done
         self.status = StepStatus.from_vector(self._status_vector)
+        self.dt = float(self._report[status.SLOTS])
         self._check()
-        self.dt = self._next_dt()
 
     def _evaluate(self):
         """Accelerations at t = 0."""
@@ -98,23 +118,8 @@ class Simulation:
         """Recompute what derives from the particle state (cell order, wall values,
         corrections, rates) after it was edited in the fields: two steps of length zero, as
         the density diffusion uses the previous step's density gradient."""
-        self._advance(0.0, False)
-        self._advance(0.0, False)
-
-    def _next_dt(self) -> float:
-        n = self.case.numerics
-        h = self.solver.h
-        vmax, amax, numax = self.status.max_speed, self.status.max_acceleration, self.status.max_eddy_viscosity
-        dt = n.cfl * h / (self.sound_speed + vmax)
-        if amax > 0:
-            dt = min(dt, n.force_factor * math.sqrt(h / amax))
-        nu = self.case.fluid.viscosity + numax
-        if nu > 0:
-            dt = min(dt, n.viscous_factor * h * h / nu)
-        zeta = self.solver.rates.zeta
-        if zeta > 0:
-            dt = min(dt, BULK_STEP_FACTOR * h * h / zeta)
-        return dt
+        self._advance(1, math.inf, math.inf, 0.0, count=False)
+        self._advance(1, math.inf, math.inf, 0.0, count=False)
 
     def _check(self):
         if self.status.error:
@@ -126,25 +131,34 @@ class Simulation:
                 f"at ({x[0]:.4g}, {x[1]:.4g}) m in the tank frame")
 
     def step(self) -> None:
-        dt = self.dt
-        self.t += dt
-        self.steps += 1
-        interval = self.case.features.density_correction_interval
-        self._advance(dt, bool(interval) and self.steps % interval == 0)
+        """One step, of the last step's dt bound."""
+        self._advance(1, math.inf, math.inf)
 
     def advance_to(self, t_end: float, progress: Optional[Callable] = None) -> None:
-        """Advance to t_end, sampling probes and snapshots on their intervals."""
+        """Advance to t_end, sampling probes and snapshots on their intervals: each launch
+        takes steps until the next sample is due."""
         t0 = time.perf_counter()
+        n = self.case.numerics
         try:
             self._record()
             while self.t < t_end - 1e-12:
-                self.dt = min(self.dt, t_end - self.t)
-                self.step()
+                t_stop = t_end
+                if self.probes is not None:
+                    t_stop = min(t_stop, self._next_probe)
+                if n.snapshot_interval > 0:
+                    t_stop = min(t_stop, self._next_snapshot)
+                t_stop, self._stop_by = min(t_stop, self._stop_by), math.inf
+                self._advance(self._steps_per_launch, t_stop, t_end)
                 self._record()
                 if progress is not None:
                     progress(self)
         finally:
             self.wall_time += time.perf_counter() - t0
+
+    def stop_by(self, t: float) -> None:
+        """End the next launch at the first step that reaches t, at the latest (a frame
+        recorder's next frame time); asked anew before each launch."""
+        self._stop_by = min(self._stop_by, t)
 
     def run(self, progress: Optional[Callable] = None) -> None:
         self.advance_to(self.case.numerics.t_end, progress)
@@ -231,6 +245,7 @@ class Simulation:
         """Set the state that `state` returned (of a Simulation of the same case) and the
         probe series so far; the next step continues the run as if it had never stopped."""
         from .solver.status import StepStatus
+        from .solver.step import NEXT_DT
         fields = solver_fields(self.solver)
         missing = set(fields) - set(arrays)
         if missing:
@@ -244,6 +259,7 @@ class Simulation:
         self.solver.fluid_grid.count.fill(0)   # zero between bins (a checkpoint of an older revision kept counts)
         for k in self.STATE:
             setattr(self, k, type(getattr(self, k))(numbers[k]))
+        self.solver.clock[NEXT_DT] = self.dt   # the first step's dt after the restart
         self._status_vector[:] = arrays["_status"]
         self.status = StepStatus.from_vector(self._status_vector)
         self._centre0 = np.asarray(arrays["_centre0"])

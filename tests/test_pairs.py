@@ -125,15 +125,67 @@ def test_the_phased_loop_runs_every_item_once_and_the_phases_in_order():
                 assert visits.third[0] == n * (run + 2), (threads, n)
 
 
-def test_the_step_gives_the_same_bits_with_plain_loops(monkeypatch):
+@ti.data_oriented
+class _Rounds(_Visits):
+    """_Visits's phases as the rounds of one launch (PhasedLoop.run_steps): each round's arg
+    is its number, and a last, serial phase ends the launch after `stop_after` rounds."""
+
+    def __init__(self, n, loop_of):
+        from taichi_slosh.solver.loops import Phase
+        self.round, self.stop_after = ti.field(ti.i32, ()), ti.field(ti.i32, ())
+        super().__init__(n, lambda phases: None)
+        self.phases = self.phases + (Phase(self._decide, 1, serial=True),)
+        self.loop = loop_of(len(self.phases))
+
+    @ti.func
+    def _decide(self, _, arg):
+        self.round[None] += 1
+
+    @ti.func
+    def args(self):
+        return self.round[None]
+
+    @ti.func
+    def stopped(self):
+        return self.round[None] >= self.stop_after[None]
+
+    @ti.kernel
+    def run_rounds(self, steps: ti.i32, stop_after: ti.i32):
+        self.round[None] = 0
+        self.stop_after[None] = stop_after
+        self.loop.run_steps(self.phases, self, steps)
+
+
+def test_the_phased_loop_runs_rounds_until_told_to_stop():
+    from taichi_slosh.runtime import init_taichi
+    from taichi_slosh.solver.loops import PhasedLoop
+    init_taichi("f64", "cpu")   # what every Simulation does; nothing else here does it
+    for threads in (2, 3):
+        for n in (1, 300, 3000):
+            visits = _Rounds(n, lambda phases: PhasedLoop(cpu=True, threads=threads, phases=phases, rounds=5))
+            launches = 0
+            for steps, stop_after, rounds in ((5, 3, 3), (2, 3, 2), (5, 9, 5)):
+                visits.run_rounds(steps, stop_after)
+                launches += rounds
+                assert visits.round[None] == rounds, (threads, n)
+                assert (visits.first.to_numpy()[:n] == launches).all(), (threads, n)
+                # the last round's second phase read its own round's first one and arg
+                assert (visits.second.to_numpy()[:n] == launches + rounds - 1).all(), (threads, n)
+                assert visits.third[0] == n * (launches + rounds - 1), (threads, n)
+
+
+def test_the_step_gives_the_same_bits_with_plain_loops_and_one_step_a_launch(monkeypatch):
     import taichi_slosh.solver.step as step
     from taichi_slosh.solver.loops import PhasedLoop
 
     def state(phased):
         # two workers even on one core: they then run one after the other
-        monkeypatch.setattr(step, "PhasedLoop", lambda cpu, threads, phases: PhasedLoop(phased, 2, phases))
+        monkeypatch.setattr(step, "PhasedLoop",
+                            lambda cpu, threads, phases, rounds: PhasedLoop(phased, 2, phases, rounds))
         sim = ts.Simulation(surge_case(dx=0.04, t_end=0.1, preset="consistent"))
         assert sim.solver.loop.workers == (2 if phased else 0)
+        # the workers take several steps a launch, the plain loops one: the kernel's clock is the same
+        assert sim._steps_per_launch == (step.MAX_STEPS if phased else 1)
         sim.run()
         return sim.solver.fluid.x.to_numpy(), sim.solver.fluid.v.to_numpy(), sim.solver.fluid.rho.to_numpy()
 

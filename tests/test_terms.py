@@ -166,3 +166,34 @@ def test_the_default_kernel_holds_the_square_start_against_a_row_sliding():
     assert SmoothingKernel("wendland_c2", 1.5).row_sliding_stiffness(1.0) == pytest.approx(0.066, abs=2e-3)
     assert SmoothingKernel("wendland_c2", 1.3).row_sliding_stiffness(1.0) > 0.5
     assert SmoothingKernel("cubic_spline", 1.3).row_sliding_stiffness(1.0) < -4.0
+
+
+@ti.data_oriented
+class _FrameAt:
+    def __init__(self, motion):
+        self.motion = motion
+        self.out = ti.Vector.field(4, ti.f64, 8)
+
+    @ti.kernel
+    def sample(self, times: ti.types.ndarray(dtype=ti.f64, ndim=1)):
+        for k in range(8):
+            self.out[k] = self.motion.frame_at(times[k])
+
+
+def test_the_kernels_tank_frame_is_the_hosts():
+    """The frame a launch works out for its steps (frame.DeviceMotion) against kinematics.py's,
+    for a sum of surge harmonics and a pitch about an off-centre point."""
+    from taichi_slosh.runtime import init_taichi
+    from taichi_slosh.settings import Harmonic, HarmonicSum
+    from taichi_slosh.solver.frame import DeviceMotion, frame_at
+    init_taichi("f64", "cpu")   # what every Simulation does first
+    case = ts.load_case("pitch")
+    case.motion.surge = HarmonicSum([Harmonic(0.02, 1.5, 0.5), Harmonic(0.005, 0.5, 1.5707963)])
+    case.motion.pitch = Harmonic(0.07, 1.1, -0.35)
+    times = np.linspace(0.0, 2.9, 8)
+    device = _FrameAt(DeviceMotion(case))
+    assert device.motion.available
+    device.sample(times)
+    host = np.array([frame_at(case, t) for t in times])
+    assert np.abs(device.out.to_numpy() - host).max() <= 1e-12 * np.abs(host).max()
+    assert np.abs(host[:, 0]).max() > 0.1 and np.abs(host[:, 3]).max() > 0.1   # the test sees every part

@@ -41,19 +41,19 @@ def tank(n_particles, moving, preset=DEFAULT_PRESET, probes=True, **settings):
 
 
 def rate(case, steps, arch, chunks=6):
-    """Particle-steps per second, best of `chunks` runs of `steps` steps (the shared machine's
-    other load only ever slows a chunk down), the Simulation, and the median CPU time over
-    wall time."""
+    """Particle-steps per second as a run takes them (`advance_to`, which takes several steps
+    a launch where it can, up to the next probe sample), best of `chunks` spans of about
+    `steps` steps each (the shared machine's other load only ever slows a span down), the
+    Simulation, and the median CPU time over wall time."""
     sim = ts.Simulation(case, arch=arch)
-    for _ in range(5):
-        sim.step()
+    sim.advance_to(5.5 * sim.dt)
     best, busy = float("inf"), []
     for _ in range(chunks):
+        first = sim.steps
         cpu0, t0 = time.process_time(), time.perf_counter()
-        for _ in range(steps):
-            sim.step()
+        sim.advance_to(sim.t + (steps - 0.5) * sim.dt)
         wall = time.perf_counter() - t0
-        best = min(best, wall / steps)
+        best = min(best, wall / (sim.steps - first))
         busy.append((time.process_time() - cpu0) / wall)
     return sim.solver.fluid.n / best, sim, float(np.median(busy))
 

@@ -362,8 +362,14 @@ class FrameRecorder:
         """Write a frame if sim.t has reached the next frame time; else return at once.
         Also usable as a Simulation listener, f(sim, event)."""
         if sim.t < self._next_t - 1e-9:
+            self._ask_stop(sim)
             return None
         return self.record(sim)
+
+    def _ask_stop(self, sim):
+        """A launch takes several steps: have the next one end at the next frame time."""
+        if hasattr(sim, "stop_by"):
+            sim.stop_by(self._next_t)
 
     def record(self, sim) -> Path:
         """Write the next frame now, whatever the time."""
@@ -373,6 +379,7 @@ class FrameRecorder:
         self.frame_times.append(t)
         self.frame_count += 1
         self._next_t = (math.floor(t * self.rate + 1e-6) + 1) / self.rate
+        self._ask_stop(sim)
         return path
 
     # ------------------------------------------------------------------ drawing

@@ -9,8 +9,11 @@ moving at v relative to the tank feels, besides the SPH forces,
 inside the kernels; at the kernel boundary they travel as four floats (`frame_at`), which
 costs a tenth of building the struct in Python.
 """
+import math
+
 import taichi as ti
 
+from ..settings import Harmonic, HarmonicSum
 from .kernel import DIM
 
 Frame = ti.types.struct(gravity=ti.types.vector(DIM, float), angular_velocity=float,
@@ -43,3 +46,43 @@ def rotating_frame_acceleration(x, v, centre, frame):
     r = x - centre
     w = frame.angular_velocity
     return (frame.gravity - cross_z(frame.angular_acceleration, r) - 2.0 * cross_z(w, v) + w * w * r)
+
+
+def harmonics(axis):
+    """One axis of the motion as ((amplitude, omega, phase), ...): () for none, None for a
+    measured record (its spline stays on the host)."""
+    if axis is None:
+        return ()
+    parts = axis.harmonics if isinstance(axis, HarmonicSum) else [axis] if isinstance(axis, Harmonic) else None
+    if parts is None:
+        return None
+    return tuple((float(h.amplitude), 2.0 * math.pi / float(h.period), float(h.phase)) for h in parts)
+
+
+@ti.data_oriented
+class DeviceMotion:
+    """The tank frame of a harmonic motion, computed in the kernel (kinematics.py's formulas),
+    so that a launch can take several steps. `available` is False for a measured record."""
+
+    def __init__(self, case):
+        self.surge = harmonics(case.motion.surge)
+        self.pitch = harmonics(case.motion.pitch)
+        self.available = self.surge is not None and self.pitch is not None
+        self.gravity = float(case.fluid.gravity)
+
+    @ti.func
+    def frame_at(self, t: ti.f64):
+        """(g_x, g_y, theta', theta'') at t, as an f64 vector."""
+        surge_acceleration = ti.f64(0.0)
+        for k in ti.static(range(len(self.surge or ()))):
+            amplitude, w, phase = ti.static(self.surge[k])
+            surge_acceleration += -amplitude * w * w * ti.sin(w * t + phase)
+        angle, angular_velocity, angular_acceleration = ti.f64(0.0), ti.f64(0.0), ti.f64(0.0)
+        for k in ti.static(range(len(self.pitch or ()))):
+            amplitude, w, phase = ti.static(self.pitch[k])
+            angle += amplitude * ti.sin(w * t + phase)
+            angular_velocity += amplitude * w * ti.cos(w * t + phase)
+            angular_acceleration += -amplitude * w * w * ti.sin(w * t + phase)
+        gx, gy = -surge_acceleration, ti.f64(-self.gravity)
+        c, s = ti.cos(angle), ti.sin(angle)
+        return ti.Vector([c * gx + s * gy, -s * gx + c * gy, angular_velocity, angular_acceleration], dt=ti.f64)

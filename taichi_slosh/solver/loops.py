@@ -6,7 +6,8 @@ work (12 empty loops over 3000 items: 0.04 ms serialised, 0.7-1.0 ms in parallel
 second thread often woke only after the first had done the loop's work. So the step runs all
 its loops as the phases of one parallel loop (`PhasedLoop`): one wake a step, and the blocks
 of each phase shared between the threads as they go (docs/benchmarks.md, "Speed,
-2026-12-18" and the section after it).
+2026-12-18" and the section after it). A launch's steps are that loop's rounds
+(`run_steps`): one wake for up to 16 steps ("Speed, 2026-12-20 (twelfth session)").
 """
 
 from dataclasses import dataclass
@@ -51,6 +52,10 @@ class Phase:
         return (self.body, self.count, self.block, self.serial, self.takes_param)
 
 
+def _given(source) -> bool:
+    return source is not None
+
+
 def shared_code(phases) -> tuple:
     """(the distinct phases, each phase's index among them, each phase's param)."""
     codes = []
@@ -81,36 +86,80 @@ class PhasedLoop:
     from a field that the launch writes first, so both compile the same arithmetic (a param
     folded in as a constant let LLVM fuse other multiply-adds, 1e-15 m apart after 0.1 s)."""
 
-    def __init__(self, cpu: bool, threads: int, phases: int):
+    rebuilt_each_step = ("taken", "done", "code_of", "param_of")   # every launch sets them first
+
+    def __init__(self, cpu: bool, threads: int, phases: int, rounds: int = 1):
         self.workers = threads if cpu and threads > 1 else 0
-        self.taken = ti.field(ti.i32, max(phases, 1) * PAD)
-        self.done = ti.field(ti.i32, max(phases, 1) * PAD)
+        self.phases = max(phases, 1)
+        self.rounds = rounds   # the most rounds (steps) of `run_steps`: each has its own counters
+        self.taken = ti.field(ti.i32, rounds * self.phases * PAD)
+        self.done = ti.field(ti.i32, rounds * self.phases * PAD)
         self.code_of = ti.field(ti.i32, max(phases, 1))    # the phase's index among the distinct ones
         self.param_of = ti.field(ti.i32, max(phases, 1))
 
     @ti.func
     def run(self, phases: ti.template(), arg):
-        distinct, which, params = ti.static(shared_code(phases))
+        """The phases once, each with `arg`."""
+        self._run(phases, None, arg, 1)
+
+    @ti.func
+    def run_steps(self, phases: ti.template(), source: ti.template(), steps):
+        """With workers, the phases up to `steps` (at most `rounds`) times in this one parallel
+        loop: each round with arg = source.args(), and after it, once every phase's blocks
+        are done, an end when source.stopped() (the last phase is a serial one that decides,
+        so every worker reads the same answer). Each round has its own block counters: a
+        worker that starts late runs through the finished rounds, finding no blocks left,
+        and joins the current one. Without workers (GPUs, one thread), once."""
+        self._run(phases, source, 0, steps)
+
+    @ti.func
+    def _run(self, phases: ti.template(), source: ti.template(), fixed, steps):
+        _, which, params = ti.static(shared_code(phases))
         for k in ti.static(range(len(phases))):
             self.code_of[k] = which[k]
             self.param_of[k] = params[k]
         if ti.static(self.workers):
-            for k in ti.static(range(len(phases))):
+            ti.loop_config(serialize=True)   # a parallel loop would wake the threads once more
+            for k in range(self.rounds * self.phases):
                 self.taken[k * PAD] = 0
                 self.done[k * PAD] = 0
             for w in range(self.workers * TAICHI_CPU_MIN_CHUNK):
                 if w % TAICHI_CPU_MIN_CHUNK == 0:
                     worker = w // TAICHI_CPU_MIN_CHUNK
-                    for k in range(ti.static(len(phases))):
-                        code, param = self.code_of[k], self.param_of[k]
-                        for d in ti.static(range(len(distinct))):
-                            if code == d:
-                                self._share(distinct[d], k * PAD, worker, arg, param)
+                    step = 0
+                    while step < steps:
+                        if ti.static(_given(source)):
+                            self._round(phases, worker, source.args(), step)
+                        else:
+                            self._round(phases, worker, fixed, step)
+                        step += 1
+                        if ti.static(_given(source)):
+                            if source.stopped():
+                                break
         else:
-            for k in ti.static(range(len(phases))):
-                ti.loop_config(serialize=phases[k].serial)
-                for i in range(phases[k].count):
-                    self._body(phases[k], i, arg, self.param_of[k])
+            self._plain(phases, source, fixed)
+
+    @ti.func
+    def _round(self, phases: ti.template(), worker, arg, step):
+        distinct = ti.static(shared_code(phases)[0])
+        for k in range(ti.static(len(phases))):
+            code, param = self.code_of[k], self.param_of[k]
+            for d in ti.static(range(len(distinct))):
+                if code == d:
+                    self._share(distinct[d], (step * self.phases + k) * PAD, worker, arg, param)
+
+    @ti.func
+    def _plain(self, phases: ti.template(), source: ti.template(), fixed):
+        for k in ti.static(range(len(phases))):
+            ti.loop_config(serialize=phases[k].serial)
+            for i in range(phases[k].count):
+                # the arguments read per item, as a worker reads them per round: read once
+                # before the loops, they reach the loops another way and the step came out
+                # 2e-16 m apart after 0.1 s
+                if ti.static(_given(source)):
+                    self._body(phases[k], i, source.args(), self.param_of[k])
+                else:
+                    self._body(phases[k], i, fixed, self.param_of[k])
 
     @ti.func
     def _body(self, phase: ti.template(), i, arg, param):

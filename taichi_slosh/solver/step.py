@@ -12,15 +12,22 @@ symplectically:
     a(x, rho, v) over the listed pairs           momentum   (Eq. 6, 24-28; an antisymmetric pair once, by stripes)
     v += dt/2 a                                  kick       (+ max |v|, |a|, finiteness)
     every N steps: Shepard density               (Eq. 10-11)
+    the next step's dt and tank frame            step end   (serial; the launch may go on)
 Evaluating the pressure with a density that lags the positions (the usual one-evaluation
 leapfrog) is unconditionally unstable for that mode without density diffusion.
+
+One launch takes several steps (`Solver.advance`): a launch's fixed cost, and the second
+thread's late start in it, were 13-30% of a step at 3k-20k particles. So the kernel works
+out each step's dt from the last one's maxima and, for a harmonic motion, the tank frame
+(`frame.DeviceMotion`); a measured motion's frame comes from the host, one step a launch.
+The steps are the same, bit for bit, however many a launch takes.
 """
 import taichi as ti
 
 from ..settings import Case
 from . import status
 from .corrections import GradientCorrection, GradientSums, ShepardFilter
-from .frame import Frame, make_frame
+from .frame import DeviceMotion, Frame, make_frame
 from .geometry import FluidLayout
 from .grid import CellGrid
 from .kernel import DIM, SmoothingKernel
@@ -32,6 +39,17 @@ from .rates import ContinuityState, Rates
 from .walls import CoupledWalls, place_walls
 
 STATUS_BLOCK = 64   # particles per reduction block of the step's maxima
+MAX_STEPS = 16      # steps one launch may take (Solver.advance)
+# dt <= this h^2 / zeta for the bulk viscosity: zeta dt / h^2 = 0.6 (beta 1.5 at CFL 0.4) held in
+# every bench and registry case and 1.2 in a released column; 1.35 (the surge at CFL 0.9) threw
+# a particle out at 0.19 s, and 2.4 blew the column up (benchmarks.md, seventh round). At the
+# default CFL it never binds: c + max |v| > c
+BULK_STEP_FACTOR = 0.6
+# the launch's clock (Solver.clock, f64): this step's start and dt, the next dt, the frame at this
+# step's end, its number (0: no Shepard), where the launch stops, and the steps it took
+T, DT, NEXT_DT, GX, GY, ANGULAR_VELOCITY, ANGULAR_ACCELERATION, STEP_NUMBER, T_STOP, T_END, STEPS, DONE, STOP = range(13)
+CLOCK_SLOTS = 13
+REPORT_SLOTS = status.SLOTS + 2 + MAX_STEPS   # the status, the next dt, the steps taken, their dts
 
 StepArgs = ti.types.struct(dt=float, frame=Frame, shepard=ti.i32)
 FirstPassState = ti.types.struct(gradient=GradientSums, continuity=ContinuityState)
@@ -71,6 +89,10 @@ class _WallValues:
 
 @ti.data_oriented
 class Solver:
+    # set at every launch; the clock's one lasting value, the next dt, is the Simulation's dt
+    # (Simulation.restore puts it back)
+    rebuilt_each_step = ("clock", "reported", "step_dt")
+
     def __init__(self, case: Case, fluid: FluidLayout, sound_speed: float):
         self.case = case
         self.terms = TermSet.for_case(case)
@@ -84,6 +106,12 @@ class Solver:
         self.tank = (case.tank.length, case.tank.height)
         self.baffle_spans = [(b.x - b.thickness / 2, b.x + b.thickness / 2, b.height) for b in case.baffles]
         self.status = ti.field(float, status.SLOTS)
+        self.reported = ti.field(float, status.SLOTS)   # the status of the launch's last step
+        self.clock = ti.field(ti.f64, CLOCK_SLOTS)
+        self.step_dt = ti.field(ti.f64, MAX_STEPS)
+        self.motion = DeviceMotion(case)
+        self.cfl, self.force_factor, self.viscous_factor = n.cfl, n.force_factor, n.viscous_factor
+        self.viscosity = case.fluid.viscosity
 
         layout = place_walls(case, sound_speed)
         pad = (layout.depth.max() if len(layout.depth) else 0.0) + self.support
@@ -105,7 +133,7 @@ class Solver:
         self.wall_values = _WallValues(self.walls, self.pairs)
         self.phases = self._phases()
         config = ti.lang.impl.current_cfg()
-        self.loop = PhasedLoop(config.arch == ti.cpu, config.cpu_max_num_threads, len(self.phases))
+        self.loop = PhasedLoop(config.arch == ti.cpu, config.cpu_max_num_threads, len(self.phases), MAX_STEPS)
 
     def _phases(self) -> tuple:
         """The step of the module docstring as loops, in order (loops.PhasedLoop)."""
@@ -124,6 +152,7 @@ class Solver:
                    Phase(self._kick_maxima, (n + STATUS_BLOCK - 1) // STATUS_BLOCK, LIGHT_BLOCK // STATUS_BLOCK)]
         if self.terms.density_correction:
             phases += [Phase(self._shepard_density, n), Phase(self._shepard_copy, n, LIGHT_BLOCK)]
+        phases += [Phase(self._step_end, 1, serial=True)]
         return tuple(phases)
 
     def _wall_values(self, for_momentum: bool) -> list:
@@ -131,21 +160,126 @@ class Solver:
         kinds = (0, 1) if self.terms.ghost_layers else (0,)
         return [Phase(self.wall_values.body, self.walls.n, param=ghost + 2 * for_momentum) for ghost in kinds]
 
+    @property
+    def steps_per_launch(self) -> int:
+        """How many steps `advance` may take: with the CPU's workers, where the kernel can
+        work out the tank frame itself, MAX_STEPS; else one."""
+        return MAX_STEPS if self.loop.workers and self.motion.available else 1
+
     @ti.kernel
-    def advance(self, dt: float, gx: float, gy: float, angular_velocity: float, angular_acceleration: float,
-                shepard: ti.i32, report: ti.types.ndarray(dtype=ti.f64, ndim=1)):
-        """The whole step of the module docstring in one kernel, its loops the phases of one
-        `PhasedLoop` (launch overhead once, and on the CPU one wake of the threads). (gx, gy, ...) is the
-        tank frame at the step's end (frame.frame_at). The status vector goes into the numpy
-        array `report`: a second launch to read it cost 0.2 ms a step, and a returned vector
-        75 us more than this."""
-        args = StepArgs(dt=dt, frame=make_frame(gx, gy, angular_velocity, angular_acceleration), shepard=shepard)
+    def advance(self, steps: ti.i32, t: ti.f64, t_stop: ti.f64, t_end: ti.f64, dt: ti.f64, step_number: ti.i32,
+                gx: float, gy: float, angular_velocity: float, angular_acceleration: float,
+                report: ti.types.ndarray(dtype=ti.f64, ndim=1)):
+        """Up to `steps` steps of the module docstring from time t in one kernel, their loops the
+        phases of one `PhasedLoop` (launch overhead once, and on the CPU one wake of the
+        threads): at most steps_per_launch, and it stops after the first step that ends at or
+        past t_stop, or that raises an error. dt >= 0: the first step's dt; else each step's
+        is the last one's bound (`_step_end`), clipped to t_end. (gx, gy, ...) is the frame at
+        the first step's end where the kernel cannot work it out (frame.frame_at). Step
+        number k > 0 runs the Shepard filter where k is a multiple of its interval.
+        `report` gets the last step's status vector, the next dt, the steps taken and their
+        dts: a second launch to read them cost 0.2 ms a step, and a returned vector 75 us
+        more than this."""
+        c = ti.static(self.clock)
+        c[T] = t
+        c[T_STOP] = t_stop
+        c[T_END] = t_end
+        c[STEPS] = steps
+        c[DONE] = 0
+        c[STOP] = 0
+        c[STEP_NUMBER] = step_number
+        first = dt
+        if dt < 0:
+            first = ti.min(c[NEXT_DT], t_end - t)
+        c[DT] = first
+        if ti.static(self.motion.available):
+            self._clock_frame(t + first)
+        else:
+            c[GX] = gx
+            c[GY] = gy
+            c[ANGULAR_VELOCITY] = angular_velocity
+            c[ANGULAR_ACCELERATION] = angular_acceleration
         for k in ti.static((status.MAX_SPEED, status.MAX_ACCELERATION, status.MAX_EDDY_VISCOSITY,
                             status.KGC_FALLBACKS)):
             self.status[k] = 0.0
-        self.loop.run(self.phases, args)
+        self.loop.run_steps(self.phases, self, steps)
         for k in ti.static(range(status.SLOTS)):
-            report[k] = ti.cast(self.status[k], ti.f64)
+            report[k] = ti.cast(self.reported[k], ti.f64)
+        report[status.SLOTS] = c[NEXT_DT]
+        report[status.SLOTS + 1] = c[DONE]
+        for k in ti.static(range(MAX_STEPS)):
+            report[status.SLOTS + 2 + k] = self.step_dt[k]
+
+    # ---------------------------------------------------------------- the launch's steps
+    @ti.func
+    def args(self):
+        """This step's arguments, from the clock (PhasedLoop.run_steps)."""
+        c = ti.static(self.clock)
+        interval = ti.static(self.case.features.density_correction_interval)
+        shepard = 0
+        if ti.static(interval > 0):
+            number = ti.cast(c[STEP_NUMBER], ti.i32)
+            shepard = ti.select(number > 0 and number % interval == 0, 1, 0)
+        return StepArgs(dt=ti.cast(c[DT], float),
+                        frame=make_frame(ti.cast(c[GX], float), ti.cast(c[GY], float),
+                                         ti.cast(c[ANGULAR_VELOCITY], float), ti.cast(c[ANGULAR_ACCELERATION], float)),
+                        shepard=shepard)
+
+    @ti.func
+    def stopped(self):
+        return self.clock[STOP] != 0.0
+
+    @ti.func
+    def _clock_frame(self, t):
+        c = ti.static(self.clock)
+        frame = self.motion.frame_at(t)
+        for k in ti.static(range(4)):
+            c[GX + k] = frame[k]
+
+    @ti.func
+    def dt_bound(self, speed, acceleration, eddy_viscosity):
+        """The step after one with these maxima: dt <= cfl h / (c + |v|max), force_factor
+        sqrt(h / |a|max), viscous_factor h^2 / nu and BULK_STEP_FACTOR h^2 / zeta."""
+        h = ti.static(self.h)
+        dt = ti.static(self.cfl * self.h) / (ti.static(self.sound_speed) + speed)
+        if acceleration > 0:
+            dt = ti.min(dt, ti.static(self.force_factor) * ti.sqrt(h / acceleration))
+        nu = ti.static(self.viscosity) + eddy_viscosity
+        if nu > 0:
+            dt = ti.min(dt, ti.static(self.viscous_factor * self.h * self.h) / nu)
+        if ti.static(self.rates.zeta > 0):
+            dt = ti.min(dt, ti.static(BULK_STEP_FACTOR * self.h * self.h / self.rates.zeta))
+        return dt
+
+    @ti.func
+    def _step_end(self, _, args):
+        """The step's status for the report, the next step's dt from its maxima, and whether
+        the launch goes on: then the next step's clock (dt clipped to t_end, frame, number)."""
+        c, st = ti.static(self.clock, self.status)
+        for k in ti.static(range(status.SLOTS)):
+            self.reported[k] = st[k]
+        c[NEXT_DT] = self.dt_bound(ti.cast(st[status.MAX_SPEED], ti.f64), ti.cast(st[status.MAX_ACCELERATION], ti.f64),
+                                   ti.cast(st[status.MAX_EDDY_VISCOSITY], ti.f64))
+        for k in ti.static((status.MAX_SPEED, status.MAX_ACCELERATION, status.MAX_EDDY_VISCOSITY,
+                            status.KGC_FALLBACKS)):
+            st[k] = 0.0
+        done = ti.cast(c[DONE], ti.i32)
+        self.step_dt[done] = c[DT]
+        done += 1
+        c[DONE] = done
+        t = c[T] + c[DT]
+        c[T] = t
+        stop = st[status.ERROR_CODE] > 0 or t >= c[T_STOP] - 1e-12 or done >= ti.cast(c[STEPS], ti.i32)
+        if ti.static(not self.motion.available):
+            stop = True
+        if stop:
+            c[STOP] = 1
+        else:
+            dt = ti.min(c[NEXT_DT], c[T_END] - t)
+            c[DT] = dt
+            c[STEP_NUMBER] += 1
+            if ti.static(self.motion.available):
+                self._clock_frame(t + dt)
 
     # ---------------------------------------------------------------- the phases, per item
     @ti.func

@@ -1,4 +1,4 @@
-# The cost of a launch: time of solver.advance at N particles (python two_steps.py N; THREADS=1 for
+# The cost of a launch (on 12c52c9, whose Solver.advance took one step): time of solver.advance at N particles (python two_steps.py N; THREADS=1 for
 # one thread). The "twice" rows ran a tree with the line `self.loop.run(self.phases, args)` of
 # Solver.advance written twice (an experiment only: the two steps share dt and frame).
 import os, sys, time
