@@ -42,10 +42,11 @@ def solver_fields(root) -> dict:
     return found
 
 
-# a launch takes as many steps as make about this many particle-steps (at most step.MAX_STEPS):
-# its fixed cost (the launch, the threads' wake) was 13-30% of a step at 3k-20k particles
-# (benchmarks.md, "Speed, 2026-12-20 (twelfth session)"); larger clouds take one step a launch
-PARTICLE_STEPS_PER_LAUNCH = 50_000
+# a launch takes as many steps as make about this many particle-steps (at most step.MAX_STEPS,
+# at least one): 1.28 / 1.14 / 1.10 times the particle-steps/s of one step a launch at 3k /
+# 20k / 80k particles, against 1.20 / 1.01 / 1.03 with 50k (benchmarks.md, "Speed, 2026-12-20
+# (twelfth session)"); a progress bar still hears from the run every 0.2 s or so
+PARTICLE_STEPS_PER_LAUNCH = 320_000
 
 class SimulationUnstable(RuntimeError):
     """The state turned non-finite or a particle left the fluid's domain."""
