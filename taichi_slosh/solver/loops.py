@@ -90,12 +90,12 @@ class PhasedLoop:
 
     def __init__(self, cpu: bool, threads: int, phases: int, rounds: int = 1):
         self.workers = threads if cpu and threads > 1 else 0
-        self.phases = max(phases, 1)
+        self.phase_count = max(phases, 1)
         self.rounds = rounds   # the most rounds (steps) of `run_steps`: each has its own counters
-        self.taken = ti.field(ti.i32, rounds * self.phases * PAD)
-        self.done = ti.field(ti.i32, rounds * self.phases * PAD)
-        self.code_of = ti.field(ti.i32, max(phases, 1))    # the phase's index among the distinct ones
-        self.param_of = ti.field(ti.i32, max(phases, 1))
+        self.taken = ti.field(ti.i32, rounds * self.phase_count * PAD)
+        self.done = ti.field(ti.i32, rounds * self.phase_count * PAD)
+        self.code_of = ti.field(ti.i32, self.phase_count)    # the phase's index among the distinct ones
+        self.param_of = ti.field(ti.i32, self.phase_count)
 
     @ti.func
     def run(self, phases: ti.template(), arg):
@@ -120,7 +120,7 @@ class PhasedLoop:
             self.param_of[k] = params[k]
         if ti.static(self.workers):
             ti.loop_config(serialize=True)   # a parallel loop would wake the threads once more
-            for k in range(self.rounds * self.phases):
+            for k in range(self.rounds * self.phase_count):
                 self.taken[k * PAD] = 0
                 self.done[k * PAD] = 0
             for w in range(self.workers * TAICHI_CPU_MIN_CHUNK):
@@ -146,7 +146,7 @@ class PhasedLoop:
             code, param = self.code_of[k], self.param_of[k]
             for d in ti.static(range(len(distinct))):
                 if code == d:
-                    self._share(distinct[d], (step * self.phases + k) * PAD, worker, arg, param)
+                    self._share(distinct[d], (step * self.phase_count + k) * PAD, worker, arg, param)
 
     @ti.func
     def _plain(self, phases: ti.template(), source: ti.template(), fixed):

@@ -74,7 +74,7 @@ class Neighbours:
         """`each` for fluid particle i, listing its pairs first (the step's first pass over
         the fluid, after the sort)."""
         self.record(i)
-        self._each_listed(i, task, state, True)
+        self._each_listed(i, task, state, True, False)
 
     @ti.func
     def record(self, i):
@@ -105,7 +105,7 @@ class Neighbours:
     def each_listed(self, i, task: ti.template(), state: ti.template()):
         """`each` for fluid particle i from the step's list (a task without the self pair);
         a particle with more pairs than the list holds walks its cells instead."""
-        self._each_listed(i, task, state, False)
+        self._each_listed(i, task, state, False, False)
 
     @ti.func
     def listed(self, i):
@@ -118,12 +118,7 @@ class Neighbours:
         softened, state)`, which returns P_ij with a_i = sum_j m_j P_ij and P_ji = -P_ij. A
         pair with a listed j > i adds -m_i P_ij to fluid.acc[j] there and then; one with a
         listed j < i is left out (j added it). fluid.acc must be zero before the first stripe."""
-        x = self.fluid.x[i]
-        listed = self.listed(i)
-        split = self.fluid_count[i]
-        self._visit(self.fluid_grid, self.fluid.x, i, x, task, state, False, listed, 0, split, False, True)
-        self._visit(self.wall_grid, self.walls.x, i, x, task, state, True, listed, split, self.count[i], False,
-                    False)
+        self._each_listed(i, task, state, False, True)
 
     def stripes(self) -> int:
         """Stripes of STRIPE cell columns over the fluid grid (each_listed_antisymmetric)."""
@@ -138,12 +133,15 @@ class Neighbours:
         return g.start[first], g.start[last]
 
     @ti.func
-    def _each_listed(self, i, task: ti.template(), state: ti.template(), recording: ti.template()):
+    def _each_listed(self, i, task: ti.template(), state: ti.template(), recording: ti.template(),
+                     antisymmetric: ti.template()):
+        """antisymmetric: the fluid pairs as each_listed_antisymmetric takes them."""
         ti.static_assert(not task.includes_self, "the list holds no self pairs")
         x = self.fluid.x[i]
-        listed = self.count[i] <= self.capacity
+        listed = self.listed(i)
         split = self.fluid_count[i]
-        self._visit(self.fluid_grid, self.fluid.x, i, x, task, state, False, listed, 0, split, recording, False)
+        self._visit(self.fluid_grid, self.fluid.x, i, x, task, state, False, listed, 0, split, recording,
+                    antisymmetric)
         self._visit(self.wall_grid, self.walls.x, i, x, task, state, True, listed, split, self.count[i], recording,
                     False)
 
@@ -246,4 +244,3 @@ class Neighbours:
                         if ti.static(hasattr(task, "fluid_gradient")):
                             factor, softened = self.kernel.gradient_factor_and_softened(r2)
                         self._hand(i, j, x_ij, r2, factor, softened, task, state, virtual)
-

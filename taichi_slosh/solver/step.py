@@ -188,20 +188,16 @@ class Solver:
         c[DONE] = 0
         c[STOP] = 0
         c[STEP_NUMBER] = step_number
-        first = dt
-        if dt < 0:
-            first = ti.min(c[NEXT_DT], t_end - t)
-        c[DT] = first
-        if ti.static(self.motion.available):
-            self._clock_frame(t + first)
+        if dt >= 0:
+            self._start_step(t, dt)
         else:
+            self._start_step(t, ti.min(c[NEXT_DT], t_end - t))
+        if ti.static(not self.motion.available):
             c[GX] = gx
             c[GY] = gy
             c[ANGULAR_VELOCITY] = angular_velocity
             c[ANGULAR_ACCELERATION] = angular_acceleration
-        for k in ti.static((status.MAX_SPEED, status.MAX_ACCELERATION, status.MAX_EDDY_VISCOSITY,
-                            status.KGC_FALLBACKS)):
-            self.status[k] = 0.0
+        self._clear_maxima()   # a restored checkpoint of an older revision may hold some
         self.loop.run_steps(self.phases, self, steps)
         for k in ti.static(range(status.SLOTS)):
             report[k] = ti.cast(self.reported[k], ti.f64)
@@ -230,11 +226,21 @@ class Solver:
         return self.clock[STOP] != 0.0
 
     @ti.func
-    def _clock_frame(self, t):
+    def _start_step(self, t, dt):
+        """The clock of a step from t of length dt: with the motion on the device, the frame
+        at its end."""
         c = ti.static(self.clock)
-        frame = self.motion.frame_at(t)
-        for k in ti.static(range(4)):
-            c[GX + k] = frame[k]
+        c[DT] = dt
+        if ti.static(self.motion.available):
+            frame = self.motion.frame_at(t + dt)
+            for k in ti.static(range(4)):
+                c[GX + k] = frame[k]
+
+    @ti.func
+    def _clear_maxima(self):
+        for k in ti.static((status.MAX_SPEED, status.MAX_ACCELERATION, status.MAX_EDDY_VISCOSITY,
+                            status.KGC_FALLBACKS)):
+            self.status[k] = 0.0
 
     @ti.func
     def dt_bound(self, speed, acceleration, eddy_viscosity):
@@ -260,9 +266,7 @@ class Solver:
             self.reported[k] = st[k]
         c[NEXT_DT] = self.dt_bound(ti.cast(st[status.MAX_SPEED], ti.f64), ti.cast(st[status.MAX_ACCELERATION], ti.f64),
                                    ti.cast(st[status.MAX_EDDY_VISCOSITY], ti.f64))
-        for k in ti.static((status.MAX_SPEED, status.MAX_ACCELERATION, status.MAX_EDDY_VISCOSITY,
-                            status.KGC_FALLBACKS)):
-            st[k] = 0.0
+        self._clear_maxima()
         done = ti.cast(c[DONE], ti.i32)
         self.step_dt[done] = c[DT]
         done += 1
@@ -275,11 +279,8 @@ class Solver:
         if stop:
             c[STOP] = 1
         else:
-            dt = ti.min(c[NEXT_DT], c[T_END] - t)
-            c[DT] = dt
+            self._start_step(t, ti.min(c[NEXT_DT], c[T_END] - t))
             c[STEP_NUMBER] += 1
-            if ti.static(self.motion.available):
-                self._clock_frame(t + dt)
 
     # ---------------------------------------------------------------- the phases, per item
     @ti.func
