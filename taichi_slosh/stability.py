@@ -2,7 +2,8 @@
 
 A run survives when it raises no instability (no NaN, no particle out of the tank or through
 a baffle), keeps every density within `density_bound` of rho0 and keeps its kinetic energy
-below the potential energy of lifting the whole fill by the tank height (bounded energy).
+below the potential energy of dropping the whole fill through the tank's largest height span
+under the motion (bounded energy, `energy_bound`).
 A survivor also reports its drifts: volume, density, energy, centre of mass, and the
 density consistency of Simulation.density_consistency.
 
@@ -11,6 +12,7 @@ volume and centre of mass, the density consistency, the extreme pressures and th
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -30,6 +32,22 @@ class Survival:
     consistency: dict = field(default_factory=dict)  # Simulation.density_consistency() at the end
 
 
+def energy_bound(case: Case, mass: float) -> float:
+    """m g (H cos theta + L sin theta): the fill dropped through the tank's vertical extent
+    tilted by theta, the largest tilt of the apparent gravity (the pitch amplitude plus
+    atan(a / g) of the surge's peak acceleration); m g H for a tank at rest. With m g H alone,
+    the 30-degree pitch of the stress sweep peaks at 1.00 (CFL 0.4) and 1.02 (CFL 0.5) of it
+    at 1.1 s with no sign of instability, where the tilt alone can release 1.14 m g H
+    (docs/benchmarks.md, thirteenth session)."""
+    g = case.fluid.gravity
+    m = case.motion
+    tilt = m.pitch.amplitude if m.pitch is not None else 0.0
+    if m.surge is not None and g > 0:
+        tilt += math.atan(m.surge.amplitude * (2 * math.pi / m.surge.period) ** 2 / g)
+    tilt = min(tilt, math.pi / 2)
+    return mass * g * (case.tank.height * math.cos(tilt) + case.tank.length * math.sin(tilt))
+
+
 def check_times(t_end: float, every: float):
     """every, 2 every, ... up to and ending at t_end."""
     t = 0.0
@@ -47,7 +65,8 @@ def survives(case: Case, check_every: float = 0.1, density_bound: float = 0.1) -
         return Survival(False, f"rejected: {e}")
     rho0 = case.fluid.density
     mass = sim.masses()
-    energy_scale = mass.sum() * case.fluid.gravity * case.tank.height
+    energy_scale = mass.sum() * case.fluid.gravity * case.tank.height   # of the reported drift
+    kinetic_bound = energy_bound(case, mass.sum())
     volume0 = np.sum(mass / sim.densities())
     energy0 = sim.energy()["total"]
     centre0 = sim.centre_of_mass()[1]
@@ -60,8 +79,9 @@ def survives(case: Case, check_every: float = 0.1, density_bound: float = 0.1) -
         if np.abs(rho / rho0 - 1).max() > density_bound:
             return Survival(False, f"density {rho.min():.1f}..{rho.max():.1f} kg/m^3 outside "
                             f"rho0 +- {density_bound:.0%} at t = {sim.t:.3g} s", sim.stats())
-        if sim.diagnostics.kinetic_energy() > energy_scale:
-            return Survival(False, f"kinetic energy above m g H at t = {sim.t:.3g} s", sim.stats())
+        if sim.diagnostics.kinetic_energy() > kinetic_bound:
+            return Survival(False, f"kinetic energy above {kinetic_bound / energy_scale:.3g} m g H "
+                            f"(stability.energy_bound) at t = {sim.t:.3g} s", sim.stats())
     return Survival(True, "ok", sim.stats(),
                     volume_drift=float(np.sum(mass / sim.densities()) / volume0 - 1),
                     mean_density_drift=float(sim.densities().mean() / rho0 - 1),

@@ -23,6 +23,16 @@ def test_resonant_surge_survives_two_periods(preset):
     assert abs(res.volume_drift) < 0.01
 
 
+def test_the_kinetic_energy_bound_is_the_fill_dropped_through_the_tilted_tank():
+    from taichi_slosh.stability import energy_bound
+    case = ts.load_case("pitch")
+    L, H, g = case.tank.length, case.tank.height, case.fluid.gravity
+    case.motion.pitch.amplitude = math.radians(30)
+    assert energy_bound(case, 2.0) == pytest.approx(2.0 * g * (H * math.cos(math.pi / 6) + L / 2), rel=1e-12)
+    case.motion.pitch = None
+    assert energy_bound(case, 2.0) == pytest.approx(2.0 * g * H, rel=1e-12)   # at rest: m g H
+
+
 def test_pitch_at_15_degrees_survives_the_first_impact():
     case = apply_overrides(ts.load_case("pitch"), settings={"numerics.dx": 0.005, "numerics.t_end": 0.8})
     case.motion.pitch.amplitude = math.radians(15)
@@ -32,7 +42,7 @@ def test_pitch_at_15_degrees_survives_the_first_impact():
 
 @pytest.mark.parametrize("preset, dx, t_end", [("improved", 0.06, 1.5), ("consistent", 0.04, 0.5)])
 def test_time_step_factor_one_survives(preset, dx, t_end):
-    # consistent's bulk viscosity holds the step to 0.6 h^2 / zeta: without that limit its
+    # consistent's bulk viscosity holds the step to 0.75 h^2 / zeta: without that limit its
     # surge at dx = 0.04 and CFL 0.9 threw a particle out of the tank at 0.19 s (at 1.0, here: 0.16 s)
     case = apply_overrides(surge_case(dx=dx, t_end=t_end, preset=preset),
                            settings={"numerics.cfl": 1.0, "numerics.force_factor": 1.0})
