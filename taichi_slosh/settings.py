@@ -150,8 +150,9 @@ class Numerics:
     dx: float = 0.01                 # initial particle spacing, m
     t_end: float = 1.0               # s
     h_factor: Optional[float] = None  # smoothing length h = h_factor dx; None: the kernel's own (KERNEL_H_FACTOR)
-    cfl: float = 0.4                 # dt <= cfl h / (c + |v|max); 0.25 before: same errors on every
-                                     # accuracy bench and registry case, 1.6x the steps (benchmarks.md)
+    cfl: float = 0.5                 # dt <= cfl h / (c + |v|max); 0.4 and 0.25 before: the same errors
+                                     # on every accuracy bench and registry case, 1.25x and 2x the steps
+                                     # (benchmarks.md); above 0.5 the bulk viscosity's limit binds
     force_factor: float = 0.25       # dt <= force_factor sqrt(h / |a|max)
     viscous_factor: float = 0.125    # dt <= viscous_factor h^2 / nu
     sound_speed: Optional[float] = None  # m/s; None: from Eq. (9)

@@ -40,11 +40,12 @@ from .walls import CoupledWalls, place_walls
 
 STATUS_BLOCK = 64   # particles per reduction block of the step's maxima
 MAX_STEPS = 16      # steps one launch may take (Solver.advance)
-# dt <= this h^2 / zeta for the bulk viscosity: zeta dt / h^2 = 0.6 (beta 1.5 at CFL 0.4) held in
-# every bench and registry case and 1.2 in a released column; 1.35 (the surge at CFL 0.9) threw
-# a particle out at 0.19 s, and 2.4 blew the column up (benchmarks.md, seventh round). At the
-# default CFL it never binds: c + max |v| > c
-BULK_STEP_FACTOR = 0.6
+# dt <= this h^2 / zeta for the bulk viscosity (zeta = beta h c, so this is dt <= (F / beta) h / c):
+# zeta dt / h^2 = 0.75 (beta 1.5 at the default CFL 0.5) held in every bench and registry case;
+# with the limit binding at CFL 1.0, 1.0 held and 1.2 lost the surge within 0.1 s (benchmarks.md,
+# thirteenth session; 1.35 and 2.4 in the seventh round). At the default CFL it never binds:
+# c + max |v| > c
+BULK_STEP_FACTOR = 0.75
 # the launch's clock (Solver.clock, f64): this step's start and dt, the next dt, the frame at this
 # step's end, its number (0: no Shepard), where the launch stops, and the steps it took
 T, DT, NEXT_DT, GX, GY, ANGULAR_VELOCITY, ANGULAR_ACCELERATION, STEP_NUMBER, T_STOP, T_END, STEPS, DONE, STOP = range(13)
