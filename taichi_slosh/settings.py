@@ -22,6 +22,12 @@ KERNELS = ("wendland_c2", "cubic_spline")   # features.kernel (solver/kernel.py)
 # firmly at 1.4): the still tank's bottom rows moved at 2.8e-3 sqrt(g h) after 10 s at 40
 # particles across the depth, 4.0e-4 at 1.4 dx (docs/benchmarks.md, "Fourteenth round")
 KERNEL_H_FACTOR = {"wendland_c2": 1.4, "cubic_spline": 1.3}
+# the CFL factor where numerics.cfl is not set: the default preset's, measured at 0.5 against 0.4
+# on every accuracy bench, the registry soak and the stress sweep (the same answers, 20% fewer
+# steps; docs/benchmarks.md, thirteenth session). The other presets stay at the 0.4 they were
+# measured at: `improved` counts its Shepard interval in steps, so its noise changes with the step
+PRESET_CFL = {"consistent": 0.5}
+DEFAULT_CFL = 0.4
 
 
 class CaseError(ValueError):
@@ -150,9 +156,9 @@ class Numerics:
     dx: float = 0.01                 # initial particle spacing, m
     t_end: float = 1.0               # s
     h_factor: Optional[float] = None  # smoothing length h = h_factor dx; None: the kernel's own (KERNEL_H_FACTOR)
-    cfl: float = 0.5                 # dt <= cfl h / (c + |v|max); 0.4 and 0.25 before: the same errors
-                                     # on every accuracy bench and registry case, 1.25x and 2x the steps
-                                     # (benchmarks.md); above 0.5 the bulk viscosity's limit binds
+    cfl: Optional[float] = None      # dt <= cfl h / (c + |v|max); None: the preset's own (PRESET_CFL,
+                                     # 0.5 for the default); with the bulk viscosity's limit, the step
+                                     # grows no further above 0.5
     force_factor: float = 0.25       # dt <= force_factor sqrt(h / |a|max)
     viscous_factor: float = 0.125    # dt <= viscous_factor h^2 / nu
     sound_speed: Optional[float] = None  # m/s; None: from Eq. (9)
@@ -278,6 +284,12 @@ class Case:
         """h / dx: numerics.h_factor, or the kernel's own where it is not set."""
         h = self.numerics.h_factor
         return KERNEL_H_FACTOR.get(self.features.kernel, 1.3) if h is None else h
+
+    @property
+    def cfl(self) -> float:
+        """The CFL factor: numerics.cfl, or the preset's own where it is not set."""
+        c = self.numerics.cfl
+        return PRESET_CFL.get(self.features.preset, DEFAULT_CFL) if c is None else c
 
     @property
     def still_level(self) -> float:
@@ -677,7 +689,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _positive(n.t_end, "numerics.t_end", "s")
     if n.h_factor is not None:
         _fraction_range(n.h_factor, "numerics.h_factor", 1.0, 2.0)
-    _fraction_range(n.cfl, "numerics.cfl", 0.01, 1.0)
+    if n.cfl is not None:
+        _fraction_range(n.cfl, "numerics.cfl", 0.01, 1.0)
     _fraction_range(n.force_factor, "numerics.force_factor", 0.01, 1.0)
     _fraction_range(n.viscous_factor, "numerics.viscous_factor", 0.01, 1.0)
     _fraction_range(n.density_variation, "numerics.density_variation", 1e-4, 0.1)

@@ -12,6 +12,17 @@ from taichi_slosh.theory import wave_elevation
 from helpers import hydrostatic_case, surge_case
 
 
+@pytest.mark.parametrize("preset, cfl", [("consistent", 0.5), ("delta", 0.4)])
+def test_each_preset_steps_at_its_own_cfl(preset, cfl):
+    # dt = cfl h / (c + |v|max) at the start, where the fill is at rest; the default was measured
+    # at 0.5, the others at 0.4 (settings.PRESET_CFL); numerics.cfl overrides both
+    case = surge_case(preset=preset, t_end=0.1)
+    sim = ts.Simulation(case)
+    assert sim.dt == pytest.approx(cfl * case.h_factor * case.numerics.dx / sim.sound_speed, rel=1e-9)
+    case.numerics.cfl = 0.3
+    assert case.cfl == 0.3
+
+
 @pytest.mark.parametrize("preset", sorted(PRESETS))
 def test_every_preset_survives_a_short_surge(preset):
     case = surge_case(preset=preset, t_end=0.8)

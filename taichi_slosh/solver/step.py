@@ -111,7 +111,7 @@ class Solver:
         self.clock = ti.field(ti.f64, CLOCK_SLOTS)
         self.step_dt = ti.field(ti.f64, MAX_STEPS)
         self.motion = DeviceMotion(case)
-        self.cfl, self.force_factor, self.viscous_factor = n.cfl, n.force_factor, n.viscous_factor
+        self.cfl, self.force_factor, self.viscous_factor = case.cfl, n.force_factor, n.viscous_factor
         self.viscosity = case.fluid.viscosity
 
         layout = place_walls(case, sound_speed)
