@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .settings import Case, CaseError
+from .solver.geometry import peak_surge_motion
 
 
 @dataclass
@@ -40,10 +41,10 @@ def energy_bound(case: Case, mass: float) -> float:
     at 1.1 s with no sign of instability, where the tilt alone can release 1.14 m g H
     (docs/benchmarks.md, thirteenth session)."""
     g = case.fluid.gravity
-    m = case.motion
-    tilt = m.pitch.amplitude if m.pitch is not None else 0.0
-    if m.surge is not None and g > 0:
-        tilt += math.atan(m.surge.amplitude * (2 * math.pi / m.surge.period) ** 2 / g)
+    pitch = case.motion.pitch
+    tilt = abs(pitch.amplitude) if pitch is not None else 0.0
+    if g > 0:
+        tilt += math.atan(peak_surge_motion(case)[1] / g)
     tilt = min(tilt, math.pi / 2)
     return mass * g * (case.tank.height * math.cos(tilt) + case.tank.length * math.sin(tilt))
 

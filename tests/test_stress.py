@@ -29,6 +29,8 @@ def test_the_kinetic_energy_bound_is_the_fill_dropped_through_the_tilted_tank():
     L, H, g = case.tank.length, case.tank.height, case.fluid.gravity
     case.motion.pitch.amplitude = math.radians(30)
     assert energy_bound(case, 2.0) == pytest.approx(2.0 * g * (H * math.cos(math.pi / 6) + L / 2), rel=1e-12)
+    case.motion.pitch.amplitude = -math.radians(30)   # the other way first: the same tilt
+    assert energy_bound(case, 2.0) == pytest.approx(2.0 * g * (H * math.cos(math.pi / 6) + L / 2), rel=1e-12)
     case.motion.pitch = None
     assert energy_bound(case, 2.0) == pytest.approx(2.0 * g * H, rel=1e-12)   # at rest: m g H
 

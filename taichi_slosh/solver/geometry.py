@@ -108,14 +108,19 @@ def bulk_viscosity(case: Case, sound_speed: float) -> float:
     return case.features.bulk_viscosity * h * sound_speed
 
 
+def peak_surge_motion(case: Case) -> tuple[float, float]:
+    """The surge's largest velocity and acceleration (0, 0 without one)."""
+    m = case.motion
+    if m.surge is None:
+        return 0.0, 0.0
+    w = 2 * math.pi / m.surge.period
+    return abs(m.surge.amplitude) * w, abs(m.surge.amplitude) * w**2
+
+
 def peak_tank_motion(case: Case) -> tuple[float, float]:
     """Largest tank velocity and acceleration anywhere in the tank, for Eq. (9)."""
-    v = a = 0.0
+    v, a = peak_surge_motion(case)
     m = case.motion
-    if m.surge is not None:
-        w = 2 * math.pi / m.surge.period
-        v += abs(m.surge.amplitude) * w
-        a += abs(m.surge.amplitude) * w**2
     if m.pitch is not None:
         w = 2 * math.pi / m.pitch.period
         cx, cy = m.centre
