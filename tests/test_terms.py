@@ -126,29 +126,35 @@ def test_lattice_sum_matches_validation(sim):
 
 @pytest.mark.parametrize("kind", ["wendland_c2", "cubic_spline"])
 def test_kernel_is_normalised_and_its_derivative_is_its_slope(kind):
-    """int W dA = 1 over the 2h disc, and the Taichi dW/dr is the slope of W (central
-    differences), both in the Taichi functions the step compiles."""
+    """int W dA = 1 over the 2h disc, the Taichi dW/dr is the slope of W (central
+    differences), both in the Taichi functions the step compiles, and the pairs' grad W
+    factor is dW/dr / r (the Wendland kernel's has its own formula, without a division by r)."""
     from taichi_slosh.solver.kernel import SmoothingKernel
     h = 0.013
     kernel = SmoothingKernel(kind, h)
     r = np.linspace(0.0, 2.0 * h, 40001)
     assert np.sum(kernel.value_np(r) * 2 * np.pi * r) * (r[1] - r[0]) == pytest.approx(1.0, abs=1e-6)
     radii = ti.field(float, 64)
-    out = ti.Vector.field(3, float, 64)
+    out = ti.Vector.field(5, float, 64)
     radii.from_numpy(np.linspace(0.01, 1.99, 64) * h)
     step = 1e-6 * h
 
     @ti.kernel
     def evaluate():
         for k in radii:
+            factor, softened = kernel.gradient_factor_and_softened(radii[k] ** 2)
             out[k] = ti.Vector([kernel.value(radii[k]), kernel.derivative(radii[k]),
-                                (kernel.value(radii[k] + step) - kernel.value(radii[k] - step)) / (2 * step)])
+                                (kernel.value(radii[k] + step) - kernel.value(radii[k] - step)) / (2 * step),
+                                factor, softened])
 
     evaluate()
     v = out.to_numpy()
     np.testing.assert_allclose(v[:, 0], kernel.value_np(radii.to_numpy()), rtol=1e-12)
     np.testing.assert_allclose(v[:, 1], kernel.derivative_np(radii.to_numpy()), rtol=1e-12)
     np.testing.assert_allclose(v[:, 1], v[:, 2], rtol=1e-6, atol=1e-9 * np.abs(v[:, 1]).max())
+    r = radii.to_numpy()
+    np.testing.assert_allclose(v[:, 3], kernel.derivative_np(r) / r, rtol=1e-12)
+    np.testing.assert_allclose(v[:, 4], 1.0 / (r**2 + 0.01 * h**2), rtol=1e-12)
 
 
 def test_the_default_kernel_holds_the_square_start_against_a_row_sliding():

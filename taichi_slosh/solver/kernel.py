@@ -73,12 +73,21 @@ class SmoothingKernel:
 
     @ti.func
     def gradient_factor_and_softened(self, r2):
-        """dW/dr / r and softened_inverse_square(r2, h) of a pair from one division,
-        1 / (r (r^2 + eta^2)): a division costs as much as the rest of a pair's kernel."""
+        """dW/dr / r and softened_inverse_square(r2, h) of a pair at r2 < (2h)^2. The Wendland
+        kernel's dW/dr / r = -5 sigma / h^4 (1 - q/2)^3 needs no division by r, so its root and
+        the softened division run side by side; the cubic spline's takes both from one division,
+        1 / (r (r^2 + eta^2)), after the root."""
         r = ti.sqrt(r2)
-        softened_r2 = softened_square(r2, self.h)
-        d = 1.0 / (r * softened_r2)
-        return self.derivative(r) * softened_r2 * d, r * d
+        factor, softened = 0.0, 0.0
+        if ti.static(self.wendland):
+            factor = ti.static(-5.0 * self.derivative_scale / self.h) * \
+                ti.max(1.0 - ti.static(0.5 / self.h) * r, 0.0) ** 3
+            softened = 1.0 / softened_square(r2, self.h)
+        else:
+            softened_r2 = softened_square(r2, self.h)
+            d = 1.0 / (r * softened_r2)
+            factor, softened = self.derivative(r) * softened_r2 * d, r * d
+        return factor, softened
 
     def value_np(self, r):
         """numpy twin of value, for tests, set-up and diagnostics."""
