@@ -49,7 +49,7 @@ LIST_CAPACITY_FACTOR = 3.0   # list room, in neighbours of a regular lattice: co
 class Neighbours:
     # the step's first pass writes the list before any pass reads it: no checkpoint needs it
     # (n x 64 int32 and n x 64 float, 82 + 164 MB at 320k particles in f64)
-    rebuilt_each_step = ("neighbour", "fluid_count", "count", "gradient_factor")
+    rebuilt_each_step = ("neighbour", "fluid_count", "lower_count", "count", "gradient_factor")
 
     def __init__(self, fluid, fluid_grid, walls, wall_grid, kernel, dx: float):
         support = 2.0 * kernel.h
@@ -63,6 +63,7 @@ class Neighbours:
         n = max(fluid.n, 1)
         self.neighbour = ti.field(ti.i32, (n, self.capacity))   # fluid j, then virtual b
         self.fluid_count = ti.field(ti.i32, n)
+        self.lower_count = ti.field(ti.i32, n)   # fluid pairs with j < i: the list's first, it being ascending
         self.count = ti.field(ti.i32, n)                          # all pairs, listed or not
         # dW/dr / r of each listed pair, from the first pass: positions do not move before the
         # momentum pass, which then takes grad W = x_ij dW/dr / r without a root or a division
@@ -79,17 +80,20 @@ class Neighbours:
     @ti.func
     def record(self, i):
         x = self.fluid.x[i]
-        count = self._list(self.fluid_grid, self.fluid.x, x, i, 0, False)
+        count, lower = self._list(self.fluid_grid, self.fluid.x, x, i, 0, False)
         self.fluid_count[i] = count
-        self.count[i] = self._list(self.wall_grid, self.walls.x, x, i, count, True)
+        self.lower_count[i] = lower
+        self.count[i], _ = self._list(self.wall_grid, self.walls.x, x, i, count, True)
 
     @ti.func
     def _list(self, grid: ti.template(), points: ti.template(), x, i, count, virtual: ti.template()):
         """Branch-free: every candidate is written at the next free slot, and the count moves
         on only for a pair (whether a candidate is in range is a coin toss, and a mispredicted
         branch on it cost more than the distance itself). Past the capacity the writes land in
-        the last slot and only the count goes on."""
+        the last slot and only the count goes on. Also the count when the walk reaches i
+        itself: the fluid pairs with j < i (the columns are walked in order of index)."""
         cell = grid.cell_coords(x)
+        lower = 0
         for column in range(grid.columns):
             begin, end = grid.column_range(cell, column)
             for j in range(begin, end):
@@ -98,8 +102,10 @@ class Neighbours:
                 if ti.static(virtual):
                     pair = ti.select(self.walls.faces(j, x), pair, 0)
                 self.neighbour[i, ti.min(count, self.capacity - 1)] = j
+                if ti.static(not virtual):
+                    lower = ti.select(j == i, count, lower)
                 count += pair
-        return count
+        return count, lower
 
     @ti.func
     def each_listed(self, i, task: ti.template(), state: ti.template()):
@@ -115,9 +121,11 @@ class Neighbours:
     def each_listed_antisymmetric(self, i, task: ti.template(), state: ti.template()):
         """`each_listed` for a task whose fluid pair term is antisymmetric, run stripe by
         stripe (module docstring): the task defines `fluid_pair_term(i, j, x_ij, r2, grad_w,
-        softened, state)`, which returns P_ij with a_i = sum_j m_j P_ij and P_ji = -P_ij. A
-        pair with a listed j > i adds -m_i P_ij to fluid.acc[j] there and then; one with a
-        listed j < i is left out (j added it). fluid.acc must be zero before the first stripe."""
+        softened, state)`, which returns P_ij with a_i = sum_j m_j P_ij and P_ji = -P_ij. The
+        lower index of a pair computes it, and adds -m_i P_ij to fluid.acc[j] there and then
+        where j > i is listed: a listed particle skips the pairs with j < i, the first
+        `lower_count` of its list; one that walks its cells computes all of its own, and its
+        listed lower partners leave them to it. fluid.acc must be zero before the first stripe."""
         self._each_listed(i, task, state, False, True)
 
     def stripes(self) -> int:
@@ -159,6 +167,8 @@ class Neighbours:
             begin, end = first, last
             if not listed:
                 begin, end = grid.column_range(cell, column)
+            elif ti.static(antisymmetric):
+                begin += self.lower_count[i]   # the pairs with j < i: j, the lower index, computed them
             for k in range(begin, end):
                 j = k
                 if listed:
@@ -171,9 +181,6 @@ class Neighbours:
                     if ti.static(virtual):
                         if visit:
                             visit = self.walls.faces(j, x)
-                elif ti.static(antisymmetric):
-                    if j < i:
-                        visit = not self.listed(j)   # a listed j < i has added this pair
                 if visit:
                     # dW/dr / r: computed by the recording pass (and a walk), listed for the passes after it
                     factor, softened = 0.0, 0.0
@@ -189,7 +196,7 @@ class Neighbours:
                     if ti.static(antisymmetric):
                         term = task.fluid_pair_term(i, j, x_ij, r2, factor * x_ij, softened, state)
                         state.acc += self.fluid.mass[j] * term
-                        if listed and j > i:
+                        if j > i:
                             if self.listed(j):   # a plain store: this stripe is j's one writer now
                                 self.fluid.acc[j] = self.fluid.acc[j] - self.fluid.mass[i] * term
                     else:
