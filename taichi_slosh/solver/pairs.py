@@ -134,7 +134,8 @@ class Neighbours:
 
     @ti.func
     def stripe_range(self, stripe):
-        """The first and one past the last fluid particle of a stripe."""
+        """The first and one past the last fluid particle of a stripe (an empty range past
+        the last one)."""
         g = self.fluid_grid
         first = ti.min(stripe * STRIPE, g.shape[0]) * g.shape[1]
         last = ti.min((stripe + 1) * STRIPE, g.shape[0]) * g.shape[1]

@@ -145,8 +145,10 @@ class Solver:
         phases += [Phase(self._first_pass, n), Phase(self._density_update, n, LIGHT_BLOCK)]
         phases += self._wall_values(for_momentum=True)
         if self.terms.antisymmetric_momentum:   # each pair once, by stripes (pairs.each_listed_antisymmetric)
-            stripes = self.pairs.stripes()
-            phases += [Phase(self._momentum_stripe, (stripes + 1 - colour) // 2, 1, param=colour) for colour in (0, 1)]
+            # both colours count (stripes + 1) // 2 (an odd count's last odd stripe is empty), so
+            # they share one compiled copy of the momentum (loops.Phase.code)
+            half = (self.pairs.stripes() + 1) // 2
+            phases += [Phase(self._momentum_stripe, half, 1, param=colour) for colour in (0, 1)]
         else:
             phases += [Phase(self._momentum, n)]
         phases += [Phase(self._kick, n, LIGHT_BLOCK),
