@@ -12,7 +12,7 @@ from helpers import surge_case
 def rates_after_a_clump(monkeypatch, capacity_factor):
     """Rates of a short surge in which 90 particles were pushed into one spot, more
     neighbours than the list holds at the default capacity for some of them."""
-    monkeypatch.setattr(pairs, "LIST_CAPACITY_FACTOR", capacity_factor)
+    monkeypatch.setattr(pairs, "LIST_CAPACITY_FACTOR", {kind: capacity_factor for kind in pairs.LIST_CAPACITY_FACTOR})
     case = surge_case(dx=0.04, t_end=0.1, preset="consistent")
     sim = ts.Simulation(case)
     sim.run()

@@ -42,13 +42,19 @@ from .grid import SPAN
 from .kernel import softened_inverse_square
 
 STRIPE = SPAN   # cell columns per stripe of the antisymmetric momentum (at least SPAN)
-LIST_CAPACITY_FACTOR = 3.0   # list room, in neighbours of a regular lattice: compression, clumps
+# A particle's list room, in neighbours of a regular lattice (pi (2h / dx)^2), by kernel. The most
+# pairs seen on the registry's cases (40 samples over each one's first 4 s) were 1.46 times that
+# with the Wendland kernel (`consistent`, baffle_d40) and 2.17 times with the cubic spline
+# (`improved`, pitch: that kernel lets particles pair up). A particle with more walks its cells instead. Room beyond that costs memory traffic,
+# not only memory: at 320k particles the step ran 0.80 times as fast with 3.0 as with 2.0
+# (docs/benchmarks.md, fourteenth session).
+LIST_CAPACITY_FACTOR = {"wendland_c2": 2.0, "cubic_spline": 2.25}
 
 
 @ti.data_oriented
 class Neighbours:
     # the step's first pass writes the list before any pass reads it: no checkpoint needs it
-    # (n x 64 int32 and n x 64 float, 82 + 164 MB at 320k particles in f64)
+    # (n x 50 int32 and n x 50 float for the Wendland kernel, 64 + 128 MB at 320k particles in f64)
     rebuilt_each_step = ("neighbour", "fluid_count", "lower_count", "count", "gradient_factor")
 
     def __init__(self, fluid, fluid_grid, walls, wall_grid, kernel, dx: float):
@@ -59,7 +65,7 @@ class Neighbours:
         self.walls = walls
         self.wall_grid = wall_grid
         self.support2 = support * support
-        self.capacity = max(1, int(math.ceil(LIST_CAPACITY_FACTOR * math.pi * (support / dx) ** 2)))
+        self.capacity = max(1, int(math.ceil(LIST_CAPACITY_FACTOR[kernel.kind] * math.pi * (support / dx) ** 2)))
         n = max(fluid.n, 1)
         self.neighbour = ti.field(ti.i32, (n, self.capacity))   # fluid j, then virtual b
         self.fluid_count = ti.field(ti.i32, n)
