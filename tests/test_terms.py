@@ -149,12 +149,12 @@ def test_kernel_is_normalised_and_its_derivative_is_its_slope(kind):
 
     evaluate()
     v = out.to_numpy()
-    np.testing.assert_allclose(v[:, 0], kernel.value_np(radii.to_numpy()), rtol=1e-12)
-    np.testing.assert_allclose(v[:, 1], kernel.derivative_np(radii.to_numpy()), rtol=1e-12)
+    at = radii.to_numpy()
+    np.testing.assert_allclose(v[:, 0], kernel.value_np(at), rtol=1e-12)
+    np.testing.assert_allclose(v[:, 1], kernel.derivative_np(at), rtol=1e-12)
     np.testing.assert_allclose(v[:, 1], v[:, 2], rtol=1e-6, atol=1e-9 * np.abs(v[:, 1]).max())
-    r = radii.to_numpy()
-    np.testing.assert_allclose(v[:, 3], kernel.derivative_np(r) / r, rtol=1e-12)
-    np.testing.assert_allclose(v[:, 4], 1.0 / (r**2 + 0.01 * h**2), rtol=1e-12)
+    np.testing.assert_allclose(v[:, 3], kernel.derivative_np(at) / at, rtol=1e-12)
+    np.testing.assert_allclose(v[:, 4], 1.0 / (at**2 + 0.01 * h**2), rtol=1e-12)
 
 
 def test_the_default_kernel_holds_the_square_start_against_a_row_sliding():

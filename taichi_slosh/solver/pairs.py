@@ -45,9 +45,9 @@ STRIPE = SPAN   # cell columns per stripe of the antisymmetric momentum (at leas
 # A particle's list room, in neighbours of a regular lattice (pi (2h / dx)^2), by kernel. The most
 # pairs seen on the registry's cases (40 samples over each one's first 4 s) were 1.46 times that
 # with the Wendland kernel (`consistent`, baffle_d40) and 2.17 times with the cubic spline
-# (`improved`, pitch: that kernel lets particles pair up). A particle with more walks its cells instead. Room beyond that costs memory traffic,
-# not only memory: at 320k particles the step ran 0.80 times as fast with 3.0 as with 2.0
-# (docs/benchmarks.md, fourteenth session).
+# (`improved`, pitch: that kernel lets particles pair up). A particle with more walks its cells
+# instead. Room beyond that costs memory traffic, not only memory: at 320k particles the step ran
+# 0.80 times as fast with 3.0 as with 2.0 (docs/benchmarks.md, fourteenth session).
 LIST_CAPACITY_FACTOR = {"wendland_c2": 2.0, "cubic_spline": 2.25}
 
 
