@@ -13,6 +13,7 @@ import taichi as ti
 class FieldLoader:
     def __init__(self):
         self._plan = []     # (field, offset, count, width): width 0 for a scalar field
+        self._longest = 0   # the most values of one field
         self._chunks = []
         self._size = 0
 
@@ -24,6 +25,7 @@ class FieldLoader:
         if a.shape != shape:
             raise ValueError(f"FieldLoader: {shape} values expected for the field, got {a.shape}")
         self._plan.append((field, self._size, shape[0], width))
+        self._longest = max(self._longest, shape[0])
         self._chunks.append(a.ravel())
         self._size += a.size
 
@@ -33,15 +35,18 @@ class FieldLoader:
     def load(self) -> None:
         if self._plan:
             self._copy(np.concatenate(self._chunks))
-        self._plan, self._chunks, self._size = [], [], 0
+        self._plan, self._chunks, self._size, self._longest = [], [], 0, 0
 
     @ti.kernel
     def _copy(self, buffer: ti.types.ndarray(dtype=ti.f64, ndim=1)):
-        for k in ti.static(range(len(self._plan))):
-            field, offset, count, width = ti.static(self._plan[k])
-            for i in range(count):
-                if ti.static(width):
-                    for c in ti.static(range(width)):
-                        field[i][c] = ti.cast(buffer[offset + i * width + c], field.dtype)
-                else:
-                    field[i] = ti.cast(buffer[offset + i], field.dtype)
+        # one loop for every field: a loop each made a task each, and their code was most of
+        # this kernel's launch (120-150 ms of a warm start, against 20 ms for a small kernel)
+        for i in range(ti.static(self._longest)):
+            for k in ti.static(range(len(self._plan))):
+                field, offset, count, width = ti.static(self._plan[k])
+                if i < count:
+                    if ti.static(width):
+                        for c in ti.static(range(width)):
+                            field[i][c] = ti.cast(buffer[offset + i * width + c], field.dtype)
+                    else:
+                        field[i] = ti.cast(buffer[offset + i], field.dtype)
