@@ -60,13 +60,14 @@ class Simulation:
         init_taichi(case.numerics.precision, arch)
         from .solver.diagnostics import Diagnostics
         from .solver.geometry import cfl_sound_speed, place_fluid
-        from .solver.probes import ProbeSet
+        from .solver.particles import real_array
         from .solver.step import Solver
 
         self.sound_speed = cfl_sound_speed(case)
-        self.solver = Solver(case, place_fluid(case, self.sound_speed), self.sound_speed)
+        fluid = place_fluid(case, self.sound_speed)
+        self.solver = Solver(case, fluid, self.sound_speed)
         self.diagnostics = Diagnostics(self.solver)
-        self.probes = ProbeSet(case, self.solver) if case.probes else None
+        self.probes = self.solver.probes
         self.t = 0.0
         self.steps = 0
         self.dt = 0.0
@@ -83,7 +84,9 @@ class Simulation:
         n = self.solver.fluid.n
         self._steps_per_launch = max(1, min(self.solver.steps_per_launch, PARTICLE_STEPS_PER_LAUNCH // max(n, 1)))
         self._evaluate()                       # rates at t = 0 (compiles the kernels)
-        self._centre0 = self.centre_of_mass()
+        # from the set-up's arrays, as the fields hold them: to_numpy compiles two kernels (40 ms)
+        mass, position = (real_array(a).astype(np.float64) for a in (fluid.mass, fluid.position))
+        self._centre0 = mass @ position / mass.sum()
         self.setup_time = time.perf_counter() - t0
 
     # ------------------------------------------------------------------ stepping

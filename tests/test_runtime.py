@@ -112,3 +112,27 @@ def test_the_field_loader_fills_every_field_exactly_in_one_launch():
     assert ids.to_numpy().tolist() == [0, 1, -7, 2**31 - 1, 123456789]
     assert (points.to_numpy() == np.array([[0.1, -2.5], [1e-300, 3.0], [np.pi, np.e]])).all()
     assert (level.to_numpy() == 1000.25).all()
+
+
+def test_a_simulation_compiles_two_kernels_to_its_first_step(monkeypatch):
+    """The set-up's loader and the step: the probes' points go through the loader, and the
+    starting centre of mass comes from the set-up's arrays (a from_numpy or to_numpy compiles a
+    kernel, 20-30 ms of a warm start apiece)."""
+    from taichi.lang import kernel_impl
+    from taichi_slosh import Simulation
+    from helpers import surge_case
+    compiled = []
+    materialize = kernel_impl.Kernel.materialize
+
+    def counted(self, *args, **kwargs):
+        compiled.append(self.func.__name__)
+        return materialize(self, *args, **kwargs)
+
+    monkeypatch.setattr(kernel_impl.Kernel, "materialize", counted)
+    case = surge_case()
+    assert {p.kind for p in case.probes} == {"wave_gauge", "pressure"}
+    sim = Simulation(case)
+    sim.step()
+    assert sorted(set(compiled)) == ["_copy", "advance"]
+    sim = Simulation(case)   # the start's centre of mass, from the fields (after the set-up's zero-length steps)
+    assert sim.centre_of_mass() == pytest.approx(sim._centre0, abs=1e-12)

@@ -19,7 +19,6 @@ from ..probe_kinds import PRESSURE, WAVE_GAUGE
 from ..settings import Case
 from .geometry import compressed_height
 from .kernel import DIM
-from .particles import real_array
 
 PointSums = ti.types.struct(colour=float, weight=float, pressure=float)
 
@@ -28,12 +27,12 @@ PointSums = ti.types.struct(colour=float, weight=float, pressure=float)
 class _Sampler:
     includes_self = True
 
-    def __init__(self, case: Case, solver, probes):
+    def __init__(self, case: Case, solver, probes, loader):
         self.solver = solver
         self.n = len(probes)
         self.kernel = solver.kernel
         self.point = ti.Vector.field(DIM, float, self.n)
-        self.point.from_numpy(real_array([[p.x, p.y] for p in probes]))
+        loader.put(self.point, [[p.x, p.y] for p in probes])
 
     @ti.func
     def fluid(self, k, j, x_kj, r2, s: ti.template()):
@@ -55,8 +54,8 @@ class _Sampler:
 class WaveGauge(_Sampler):
     kind = WAVE_GAUGE
 
-    def __init__(self, case: Case, solver, probes):
-        super().__init__(case, solver, probes)
+    def __init__(self, case: Case, solver, probes, loader):
+        super().__init__(case, solver, probes, loader)
         # the level the fill stands at under the equation of state's compression (geometry.place_fluid):
         # lower than the mean depth H by about g H^2 / (2 c^2), 1.5 mm in surge_t13, an artefact of the
         # artificial sound speed, which a gauge on still water should not read as a wave
@@ -82,8 +81,8 @@ class WaveGauge(_Sampler):
 class PressureProbe(_Sampler):
     kind = PRESSURE
 
-    def __init__(self, case: Case, solver, probes):
-        super().__init__(case, solver, probes)
+    def __init__(self, case: Case, solver, probes, loader):
+        super().__init__(case, solver, probes, loader)
         self.value = ti.field(float, self.n)
 
     @ti.kernel
@@ -105,15 +104,16 @@ SAMPLERS = {cls.kind.name: cls for cls in (WaveGauge, PressureProbe)}
 
 
 class ProbeSet:
-    """Every probe of a case; `read()` gives their values in case order."""
+    """Every probe of a case; `read()` gives their values in case order. The probe points
+    go into the solver's `loader` (its one set-up kernel: loading.py)."""
 
-    def __init__(self, case: Case, solver):
+    def __init__(self, case: Case, solver, loader):
         self.names = [p.name for p in case.probes]
         self.groups = []
         for kind, sampler in SAMPLERS.items():
             members = [k for k, p in enumerate(case.probes) if p.kind == kind]
             if members:
-                self.groups.append((members, sampler(case, solver, [case.probes[k] for k in members])))
+                self.groups.append((members, sampler(case, solver, [case.probes[k] for k in members], loader)))
 
     def read(self) -> np.ndarray:
         values = np.zeros(len(self.names))

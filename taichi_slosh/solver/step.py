@@ -35,6 +35,7 @@ from .loading import FieldLoader
 from .loops import LIGHT_BLOCK, Phase, PhasedLoop
 from .pairs import Neighbours
 from .particles import FluidParticles, TermSet
+from .probes import ProbeSet
 from .rates import ContinuityState, Rates
 from .walls import CoupledWalls, place_walls
 
@@ -125,7 +126,6 @@ class Solver:
         self.fluid = FluidParticles(fluid.position, fluid.mass, rho, self.terms, loader)
         self.walls = CoupledWalls(case, layout, self.wall_grid.bin_static(layout.position, loader), self.fluid,
                                   self.terms, self.kernel, sound_speed, tuple(float(v) for v in case.motion.centre), loader)
-        loader.load()
         self.pairs = Neighbours(self.fluid, self.fluid_grid, self.walls, self.wall_grid, self.kernel, n.dx)
         self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.kernel, self.status)
         self.shepard = ShepardFilter(self.fluid, self.walls, self.kernel)
@@ -135,6 +135,8 @@ class Solver:
         self.phases = self._phases()
         config = ti.lang.impl.current_cfg()
         self.loop = PhasedLoop(config.arch == ti.cpu, config.cpu_max_num_threads, len(self.phases), MAX_STEPS)
+        self.probes = ProbeSet(case, self, loader) if case.probes else None
+        loader.load()   # one kernel fills every field the set-up gave values (loading.py)
 
     def _phases(self) -> tuple:
         """The step of the module docstring as loops, in order (loops.PhasedLoop)."""
