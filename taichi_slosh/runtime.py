@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import functools
+import linecache
 import os
 import sys
 import types
@@ -81,7 +82,7 @@ def _memoise_front_end() -> None:
             info = positions[key] = position(self, node)
         return info
 
-    lines = functools.lru_cache(maxsize=None)(_source_lines_from_file_ast(kernel_impl.getsourcelines))
+    lines = functools.lru_cache(maxsize=None)(_source_lines_from_code(kernel_impl.getsourcelines))
 
     def source_lines(function):
         src, start = lines(function)
@@ -103,12 +104,24 @@ def _memoise_front_end() -> None:
     context._memoised = True
 
 
+def _last_line(code) -> int:
+    """The last source line of a code object's statements, nested functions and
+    comprehensions included (Python 3.11's instruction positions)."""
+    last = code.co_firstlineno
+    for _, end, _, _ in code.co_positions():
+        if end is not None and end > last:
+            last = end
+    for const in code.co_consts:
+        if isinstance(const, types.CodeType):
+            last = max(last, _last_line(const))
+    return last
+
+
 @functools.lru_cache(maxsize=None)
 def _function_blocks(path: str) -> tuple:
-    """A source file's lines, and for each function in it the (first, last) line of its
-    source, decorators included, keyed by the first: one parse per file."""
+    """Python 3.10: a source file's lines, and for each function in it the (first, last) line
+    of its source, decorators included, keyed by the first: one parse per file."""
     import ast
-    import linecache
     lines = linecache.getlines(path)
     blocks = {}
     for node in ast.walk(ast.parse("".join(lines))):
@@ -118,22 +131,32 @@ def _function_blocks(path: str) -> tuple:
     return lines, blocks
 
 
-def _source_lines_from_file_ast(fallback):
-    """inspect.getsourcelines for a function defined in a .py file, from the file's AST:
-    inspect tokenizes the file up to each function (0.06 s of a warm start for the step's
-    100 functions) and searches every module for it (0.05 s). The lines are inspect's less
-    any comment lines after the last statement. Anything else goes to `fallback`."""
+def _source_lines_from_code(fallback):
+    """inspect.getsourcelines for a function defined in a .py file, from its code object's
+    line numbers: inspect tokenizes the file up to each function (0.06 s of a warm start for
+    the step's 100 functions) and searches every module for it (0.05 s), and parsing each
+    file instead took 60 ms for the step's 18. The first line is the code's (its first
+    decorator's) and the last that of its last statement, so the lines are inspect's less
+    any comment lines after the last statement. (A last statement that compiles to nothing,
+    such as `pass`, is left out: the same function, or a syntax error.) Python 3.10 has no
+    end lines in its code objects and parses the file. Anything else goes to `fallback`."""
     def source_lines(function):
         code = getattr(function, "__code__", None)
         path = getattr(code, "co_filename", "")
         if path.endswith(".py") and os.path.isfile(path):
-            try:
-                lines, blocks = _function_blocks(path)
-            except (OSError, SyntaxError, ValueError):
-                blocks = {}
-            block = blocks.get(code.co_firstlineno)
-            if block is not None:
-                return lines[block[0] - 1:block[1]], block[0]
+            if hasattr(code, "co_positions"):
+                lines = linecache.getlines(path)
+                first, last = code.co_firstlineno, _last_line(code)
+                if 0 < first <= last <= len(lines):
+                    return lines[first - 1:last], first
+            else:
+                try:
+                    lines, blocks = _function_blocks(path)
+                except (OSError, SyntaxError, ValueError):
+                    blocks = {}
+                block = blocks.get(code.co_firstlineno)
+                if block is not None:
+                    return lines[block[0] - 1:block[1]], block[0]
         return fallback(function)
     return source_lines
 

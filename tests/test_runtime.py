@@ -8,38 +8,46 @@ import taichi as ti
 from taichi_slosh.runtime import OFFLINE_CACHE_BYTES, ensure_taichi
 
 
-def test_source_lines_from_the_file_ast_are_inspects_for_every_solver_function():
-    """Every function and method of the package, decorated or not, nested classes included:
-    the same first line and the same lines, less inspect's trailing comment lines."""
+def test_source_lines_from_the_code_are_inspects_for_every_solver_function():
+    """Every function and method of the package and of Taichi's matrix operations (which the
+    kernels call), decorated or not, nested classes included: the same first line and the
+    same lines, less inspect's trailing comment lines."""
     import importlib
     import inspect
     import pkgutil
 
     import taichi_slosh
-    from taichi_slosh.runtime import _source_lines_from_file_ast
+    from taichi_slosh.runtime import _function_blocks, _source_lines_from_code
 
     def unwrapped(f):
         f = getattr(f, "__func__", f)
-        return getattr(getattr(f, "func", None), "func", None) or getattr(f, "__wrapped__", None) or f
+        while True:   # a ti.func's Func, a wrapper's __wrapped__ (Taichi's preconditions on a pyfunc)
+            inner = getattr(getattr(f, "func", None), "func", None) or getattr(f, "__wrapped__", None)
+            if inner is None or inner is f:
+                return f
+            f = inner
 
-    fast = _source_lines_from_file_ast(lambda f: None)
-    checked = 0
-    for info in pkgutil.walk_packages(taichi_slosh.__path__, "taichi_slosh."):
-        if info.name.endswith("__main__"):
-            continue
-        module = importlib.import_module(info.name)
-        owners = [module] + [c for c in vars(module).values() if inspect.isclass(c) and c.__module__ == info.name]
+    fast = _source_lines_from_code(lambda f: None)
+    checked = taichis = 0
+    names = [info.name for info in pkgutil.walk_packages(taichi_slosh.__path__, "taichi_slosh.")
+             if not info.name.endswith("__main__")]
+    for name in names + ["taichi.lang.matrix_ops"]:
+        module = importlib.import_module(name)
+        owners = [module] + [c for c in vars(module).values() if inspect.isclass(c) and c.__module__ == name]
         for owner in owners:
             for value in vars(owner).values():
                 f = unwrapped(value)
-                if not inspect.isfunction(f) or f.__module__ != info.name or f.__code__.co_filename != module.__file__:
+                if not inspect.isfunction(f) or f.__module__ != name or f.__code__.co_filename != module.__file__:
                     continue   # not from this file (a dataclass's generated methods)
                 lines, start = inspect.getsourcelines(f)
                 while lines[-1].strip().startswith("#") or not lines[-1].strip():
                     lines = lines[:-1]
                 assert fast(f) == (lines, start), f.__qualname__
+                first, last = _function_blocks(module.__file__)[1][start]   # Python 3.10's way
+                assert (first, last) == (start, start + len(lines) - 1), f.__qualname__
                 checked += 1
-    assert checked > 300, checked
+                taichis += name.startswith("taichi.")
+    assert checked > 400 and taichis > 20, (checked, taichis)
 
 
 def test_the_offline_cache_keeps_a_gigabyte_of_kernels():
