@@ -56,13 +56,15 @@ def _memoise_front_end() -> None:
     compiled from it anyway). And the excerpt is only written for an error's message: Taichi
     asks for every node's position before it builds the node, for the debug info of its IR,
     and there the first line (file, line, function) is kept; when a build fails it asks again
-    from within its handler, and gets the excerpt (0.15-0.2 s of a 1.9 s warm start).
-    Skipped on any other Taichi layout."""
+    from within its handler, and gets the excerpt (0.15-0.2 s of a 1.9 s warm start). The
+    test of whether a ti.func is a method (`_inside_class`) is replaced too. Skipped on any
+    other Taichi layout."""
     try:
         from taichi.lang import kernel_impl
         from taichi.lang.ast import ast_transformer_utils
         context = ast_transformer_utils.ASTTransformerContext
         context.get_pos_info, kernel_impl.getsourcelines, kernel_impl.getsourcefile, kernel_impl.textwrap
+        kernel_impl._inside_class, kernel_impl._KERNEL_CLASS_STACKFRAME_STMT_RES
     except (ImportError, AttributeError):
         return
     if getattr(context, "_memoised", False):
@@ -97,11 +99,27 @@ def _memoise_front_end() -> None:
 
     context.get_pos_info = get_pos_info
     context.taichi_get_pos_info = position
+    kernel_impl.taichis_inside_class = kernel_impl._inside_class
+    kernel_impl._inside_class = _inside_class
     kernel_impl.getsourcefile = source_file
     kernel_impl.getsourcelines = source_lines
     kernel_impl.textwrap = types.SimpleNamespace(fill=functools.lru_cache(maxsize=None)(kernel_impl.textwrap.fill),
                                                  dedent=functools.lru_cache(maxsize=None)(kernel_impl.textwrap.dedent))
     context._memoised = True
+
+
+def _inside_class(level_of_class_stackframe):
+    """Taichi's test, at each ti.func's decoration, of whether the frame that many levels up
+    runs a class body: whether the line it runs starts `class` or `@...data_oriented`. Taichi
+    reads that line with inspect.getframeinfo, which searches every module for the frame's
+    file (30-60 ms for the solver's 140 functions); the line is the file's, from linecache."""
+    from taichi.lang.kernel_impl import _KERNEL_CLASS_STACKFRAME_STMT_RES
+    try:
+        frame = sys._getframe(level_of_class_stackframe)
+        line = linecache.getline(frame.f_code.co_filename, frame.f_lineno).strip()
+    except ValueError:   # fewer frames than that
+        return False
+    return any(pattern.match(line) for pattern in _KERNEL_CLASS_STACKFRAME_STMT_RES)
 
 
 def _last_line(code) -> int:

@@ -144,3 +144,40 @@ def test_a_simulation_compiles_two_kernels_to_its_first_step(monkeypatch):
     assert sorted(set(compiled)) == ["_copy", "advance"]
     sim = Simulation(case)   # the start's centre of mass, from the fields (after the set-up's zero-length steps)
     assert sim.centre_of_mass() == pytest.approx(sim._centre0, abs=1e-12)
+
+
+def test_the_class_body_test_is_taichis_own():
+    """runtime._inside_class reads the line as Taichi does, without inspect's module search."""
+    ensure_taichi()
+    from taichi.lang import kernel_impl
+    from taichi_slosh import runtime
+    answers = []
+
+    def probe(f):   # as ti.func calls it: three frames up is the scope of the class statement
+        answers.append((runtime._inside_class(3), kernel_impl.taichis_inside_class(3)))
+        return f
+
+    @probe
+    def free():
+        pass
+
+    class Plain:
+        @probe
+        def method(self):
+            pass
+
+    @ti.data_oriented
+    class Oriented:
+        @probe
+        def method(self):
+            pass
+
+    @ti.data_oriented
+    class Stacked:
+        @probe
+        @staticmethod
+        def method():
+            pass
+
+    assert [ours == taichis for ours, taichis in answers] == [True] * 4
+    assert [taichis for _, taichis in answers] == [False, True, True, True]
