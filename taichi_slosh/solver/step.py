@@ -193,10 +193,10 @@ class Solver:
         c[DONE] = 0
         c[STOP] = 0
         c[STEP_NUMBER] = step_number
-        if dt >= 0:
-            self._start_step(t, dt)
-        else:
-            self._start_step(t, ti.min(c[NEXT_DT], t_end - t))
+        first_dt = dt
+        if dt < 0:
+            first_dt = ti.min(c[NEXT_DT], t_end - t)
+        self._start_step(t, first_dt)   # one call: the frame's code is compiled in once per call
         if ti.static(not self.motion.available):
             c[GX] = gx
             c[GY] = gy
