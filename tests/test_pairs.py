@@ -211,3 +211,16 @@ def test_the_antisymmetric_momentum_computes_each_pair_once_and_gives_the_full_s
 
     once, both_sides = accelerations(True), accelerations(False)
     assert np.abs(once - both_sides).max() <= 1e-10 * np.abs(both_sides).max()
+
+
+def test_a_particle_with_exactly_the_lists_room_keeps_every_pair(monkeypatch):
+    """The candidates after a full list's last pair must not overwrite it."""
+    _, _, count, capacity = rates_after_a_clump(monkeypatch, 3.0)
+    lattice = capacity / 3.0   # about pi (2h / dx)^2
+    crowded = np.sort(count[(count > np.percentile(count, 80)) & (count <= capacity)])
+    room = int(crowded[len(crowded) // 2])   # a count that some particles have
+    drho, acc, count, capacity = rates_after_a_clump(monkeypatch, (room - 0.5) / lattice)
+    assert capacity == room and (count == capacity).sum() >= 1
+    walked_drho, walked_acc, _, _ = rates_after_a_clump(monkeypatch, 0.01)
+    assert np.abs(drho - walked_drho).max() <= 1e-9 * np.abs(walked_drho).max()
+    assert np.abs(acc - walked_acc).max() <= 1e-9 * np.abs(walked_acc).max()

@@ -67,7 +67,8 @@ class Neighbours:
         self.support2 = support * support
         self.capacity = max(1, int(math.ceil(LIST_CAPACITY_FACTOR[kernel.kind] * math.pi * (support / dx) ** 2)))
         n = max(fluid.n, 1)
-        self.neighbour = ti.field(ti.i32, (n, self.capacity))   # fluid j, then virtual b
+        # fluid j, then virtual b; and a last slot that takes the candidates after a full list
+        self.neighbour = ti.field(ti.i32, (n, self.capacity + 1))
         self.fluid_count = ti.field(ti.i32, n)
         self.lower_count = ti.field(ti.i32, n)   # fluid pairs with j < i: the list's first, it being ascending
         self.count = ti.field(ti.i32, n)                          # all pairs, listed or not
@@ -95,9 +96,10 @@ class Neighbours:
     def _list(self, grid: ti.template(), points: ti.template(), x, i, count, virtual: ti.template()):
         """Branch-free: every candidate is written at the next free slot, and the count moves
         on only for a pair (whether a candidate is in range is a coin toss, and a mispredicted
-        branch on it cost more than the distance itself). Past the capacity the writes land in
-        the last slot and only the count goes on. Also the count when the walk reaches i
-        itself: the fluid pairs with j < i (the columns are walked in order of index)."""
+        branch on it cost more than the distance itself). A full list's later candidates land
+        in the spare slot past it (they overwrote its last pair before), and only the count goes
+        on. Also the count when the walk reaches i itself: the fluid pairs with j < i (the
+        columns are walked in order of index)."""
         cell = grid.cell_coords(x)
         lower = 0
         for column in range(grid.columns):
@@ -107,7 +109,7 @@ class Neighbours:
                 pair = ti.select(r2 < self.support2, ti.select(r2 > 0.0, 1, 0), 0)
                 if ti.static(virtual):
                     pair = ti.select(self.walls.faces(j, x), pair, 0)
-                self.neighbour[i, ti.min(count, self.capacity - 1)] = j
+                self.neighbour[i, ti.min(count, self.capacity)] = j
                 if ti.static(not virtual):
                     lower = ti.select(j == i, count, lower)
                 count += pair
