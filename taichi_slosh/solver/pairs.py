@@ -71,7 +71,7 @@ class Neighbours:
         self.neighbour = ti.field(ti.i32, (n, self.capacity + 1))
         self.fluid_count = ti.field(ti.i32, n)
         self.lower_count = ti.field(ti.i32, n)   # fluid pairs with j < i: the list's first, it being ascending
-        self.count = ti.field(ti.i32, n)                          # all pairs, listed or not
+        self.count = ti.field(ti.i32, n)   # all pairs; one past the room for a particle that walks
         # dW/dr / r of each listed pair, from the first pass: positions do not move before the
         # momentum pass, which then takes grad W = x_ij dW/dr / r without a root or a division
         self.gradient_factor = ti.field(float, (n, self.capacity))
@@ -97,14 +97,18 @@ class Neighbours:
         """Branch-free: every candidate is written at the next free slot, and the count moves
         on only for a pair (whether a candidate is in range is a coin toss, and a mispredicted
         branch on it cost more than the distance itself). A full list's later candidates land
-        in the spare slot past it (they overwrote its last pair before), and only the count goes
-        on. Also the count when the walk reaches i itself: the fluid pairs with j < i (the
-        columns are walked in order of index)."""
+        in the spare slot past it (they overwrote its last pair before). A particle with more
+        pairs than the room walks its cells, so its count stops at one past the room: that exit
+        also keeps LLVM from unrolling these loops eight times, which was a fifth of the step's
+        code (0.17 s of a warm start), at no cost measured. Also the count when the walk
+        reaches i itself: the fluid pairs with j < i (the columns are walked in order of index)."""
         cell = grid.cell_coords(x)
         lower = 0
         for column in range(grid.columns):
             begin, end = grid.column_range(cell, column)
             for j in range(begin, end):
+                if count > self.capacity:   # it walks its cells
+                    break
                 r2 = (x - points[j]).norm_sqr()
                 pair = ti.select(r2 < self.support2, ti.select(r2 > 0.0, 1, 0), 0)
                 if ti.static(virtual):
