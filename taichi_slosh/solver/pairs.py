@@ -19,10 +19,13 @@ The step's own passes over the fluid (gradients, continuity, momentum) go throug
 `each_listed`: the pairs of the walk, recorded by the step's first pass (`each_recording`),
 so the later passes skip the cell lookups and the candidates outside the support (about half of
 the 5 x 5 cells around a particle). The list keeps the walk's order, so the sums are the
-walk's to round-off (1e-15 relative). It also keeps each pair's dW/dr / r: the positions do not
-move between the first pass and the momentum pass, which then skips a root, a division and the
-kernel's branch per pair (0.64 ms against 1.03 ms at 3k particles on one thread). A particle
-with more neighbours than the list holds walks instead.
+walk's to round-off (1e-15 relative). With the cubic spline it also keeps each pair's
+dW/dr / r: the positions do not move between the first pass and the momentum pass, which then
+skips a root, a division and the kernel's branches per pair (0.64 ms against 1.03 ms at 3k
+particles on one thread). With the Wendland kernel the momentum takes the root and the cube
+again, and the first pass, storing nothing per pair, runs four pairs at a time (vectorised by
+LLVM: 6.2-6.4 ms against 9.0-9.2 at 20k particles on one thread, the momentum 8% slower). A
+particle with more neighbours than the list holds walks instead.
 
 A momentum whose pair term is antisymmetric (m_i a_i from j = -m_j a_j from i) goes through
 `each_listed_antisymmetric`: each fluid pair of two listed particles is computed once, by the
@@ -54,7 +57,8 @@ LIST_CAPACITY_FACTOR = {"wendland_c2": 2.0, "cubic_spline": 2.25}
 @ti.data_oriented
 class Neighbours:
     # the step's first pass writes the list before any pass reads it: no checkpoint needs it
-    # (n x 50 int32 and n x 50 float for the Wendland kernel, 64 + 128 MB at 320k particles in f64)
+    # (n x 51 int32 for the Wendland kernel, 65 MB at 320k particles; the cubic spline's
+    # factors add n x 48 floats)
     rebuilt_each_step = ("neighbour", "fluid_count", "lower_count", "count", "gradient_factor")
 
     def __init__(self, fluid, fluid_grid, walls, wall_grid, kernel, dx: float):
@@ -73,8 +77,12 @@ class Neighbours:
         self.lower_count = ti.field(ti.i32, n)   # fluid pairs with j < i: the list's first, it being ascending
         self.count = ti.field(ti.i32, n)   # all pairs; one past the room for a particle that walks
         # dW/dr / r of each listed pair, from the first pass: positions do not move before the
-        # momentum pass, which then takes grad W = x_ij dW/dr / r without a root or a division
-        self.gradient_factor = ti.field(float, (n, self.capacity))
+        # momentum pass, which then takes grad W = x_ij dW/dr / r without a root or a division.
+        # The cubic spline's only: the Wendland kernel's is a root and a cube, which the momentum
+        # takes again at no cost measured (fourteenth session), and a first pass that stores
+        # nothing per pair is one that LLVM vectorises (_listed_first_pass)
+        self.stores_factors = not kernel.wendland
+        self.gradient_factor = ti.field(float, (n, self.capacity)) if self.stores_factors else None
         self.h = kernel.h
 
     @ti.func
@@ -171,11 +179,17 @@ class Neighbours:
                state: ti.template(), virtual: ti.template(), listed, first, last, recording: ti.template(),
                antisymmetric: ti.template()):
         """Slots first..last of the list as one column, or the cell walk: one loop, so each
-        task is compiled in once (a second copy for the walk cost start-up time)."""
+        task is compiled in once (a second copy for the walk cost start-up time). The first
+        pass's listed fluid pairs with the Wendland kernel are the exception, as the one loop
+        that LLVM vectorises (_listed_first_pass)."""
         cell = grid.cell_coords(x)
         columns = 1
         if not listed:
             columns = grid.columns
+        if ti.static(recording and not virtual and not self.stores_factors):
+            if listed:
+                self._listed_first_pass(i, x, first, last, task, state)
+                columns = 0
         for column in range(columns):
             begin, end = first, last
             if not listed:
@@ -198,14 +212,16 @@ class Neighbours:
                     # dW/dr / r: computed by the recording pass (and a walk), listed for the passes after it
                     factor, softened = 0.0, 0.0
                     if ti.static(hasattr(task, "fluid_gradient")):
-                        if ti.static(recording) or not listed:
+                        if ti.static(recording or not self.stores_factors):
                             factor, softened = self.kernel.gradient_factor_and_softened(r2)
-                            if ti.static(recording):
+                            if ti.static(recording and self.stores_factors):
                                 if listed:
                                     self.gradient_factor[i, k] = factor
-                        else:
+                        elif listed:
                             factor = self.gradient_factor[i, k]
                             softened = softened_inverse_square(r2, self.h)   # compiled out where unused
+                        else:
+                            factor, softened = self.kernel.gradient_factor_and_softened(r2)
                     if ti.static(antisymmetric):
                         term = task.fluid_pair_term(i, j, x_ij, r2, factor * x_ij, softened, state)
                         state.acc += self.fluid.mass[j] * term
@@ -214,6 +230,18 @@ class Neighbours:
                                 self.fluid.acc[j] = self.fluid.acc[j] - self.fluid.mass[i] * term
                     else:
                         self._hand(i, j, x_ij, r2, factor, softened, task, state, virtual)
+
+    @ti.func
+    def _listed_first_pass(self, i, x, first, last, task: ti.template(), state: ti.template()):
+        """The first pass over particle i's listed fluid pairs: with no branch and no store in
+        the loop (the task's sums are its state's), LLVM vectorises it four pairs wide, and
+        reorders the sums (round-off). A store of each pair's factor kept it scalar."""
+        for k in range(first, last):
+            j = self.neighbour[i, k]
+            x_ij = x - self.fluid.x[j]
+            r2 = x_ij.norm_sqr()
+            factor, softened = self.kernel.gradient_factor_and_softened(r2)
+            self._hand(i, j, x_ij, r2, factor, softened, task, state, False)
 
     @ti.func
     def _hand(self, i, j, x_ij, r2, factor, softened, task: ti.template(), state: ti.template(),
