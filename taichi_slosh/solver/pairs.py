@@ -209,7 +209,8 @@ class Neighbours:
                         if visit:
                             visit = self.walls.faces(j, x)
                 if visit:
-                    # dW/dr / r: computed by the recording pass (and a walk), listed for the passes after it
+                    # dW/dr / r: computed by the recording pass and a walk (with the Wendland kernel, by
+                    # every pass), listed for the passes after it (with the cubic spline)
                     factor, softened = 0.0, 0.0
                     if ti.static(hasattr(task, "fluid_gradient")):
                         if ti.static(recording or not self.stores_factors):
