@@ -155,9 +155,10 @@ def _source_lines_from_code(fallback):
     the step's 100 functions) and searches every module for it (0.05 s), and parsing each
     file instead took 60 ms for the step's 18. The first line is the code's (its first
     decorator's) and the last that of its last statement, so the lines are inspect's less
-    any comment lines after the last statement. (A last statement that compiles to nothing,
-    such as `pass`, is left out: the same function, or a syntax error.) Python 3.10 has no
-    end lines in its code objects and parses the file. Anything else goes to `fallback`."""
+    any comment lines after the last statement. (Python keeps a position for every statement
+    that can run, PEP 626, so only unreachable code at the end could be left out, which
+    changes nothing.) Python 3.10 has no end lines in its code objects and parses the file.
+    Anything else goes to `fallback`."""
     def source_lines(function):
         code = getattr(function, "__code__", None)
         path = getattr(code, "co_filename", "")
