@@ -82,7 +82,7 @@ class SmoothingKernel:
         if ti.static(self.wendland):
             factor = ti.static(-5.0 * self.derivative_scale / self.h) * \
                 ti.max(1.0 - ti.static(0.5 / self.h) * r, 0.0) ** 3
-            softened = 1.0 / softened_square(r2, self.h)
+            softened = softened_inverse_square(r2, self.h)
         else:
             softened_r2 = softened_square(r2, self.h)
             d = 1.0 / (r * softened_r2)

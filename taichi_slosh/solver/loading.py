@@ -13,7 +13,6 @@ import taichi as ti
 class FieldLoader:
     def __init__(self):
         self._plan = []     # (field, offset, count, width): width 0 for a scalar field
-        self._longest = 0   # the most values of one field
         self._chunks = []
         self._size = 0
 
@@ -25,7 +24,6 @@ class FieldLoader:
         if a.shape != shape:
             raise ValueError(f"FieldLoader: {shape} values expected for the field, got {a.shape}")
         self._plan.append((field, self._size, shape[0], width))
-        self._longest = max(self._longest, shape[0])
         self._chunks.append(a.ravel())
         self._size += a.size
 
@@ -35,7 +33,12 @@ class FieldLoader:
     def load(self) -> None:
         if self._plan:
             self._copy(np.concatenate(self._chunks))
-        self._plan, self._chunks, self._size, self._longest = [], [], 0, 0
+        self._plan, self._chunks, self._size = [], [], 0
+
+    @property
+    def _longest(self) -> int:
+        """The most values of one field."""
+        return max(count for _, _, count, _ in self._plan)
 
     @ti.kernel
     def _copy(self, buffer: ti.types.ndarray(dtype=ti.f64, ndim=1)):
