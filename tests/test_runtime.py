@@ -18,6 +18,9 @@ def test_source_lines_from_the_code_are_inspects_for_every_solver_function():
 
     import taichi_slosh
     from taichi_slosh.runtime import _function_blocks, _source_lines_from_code
+    # the solver's struct types take Taichi's float when their module is imported: initialised
+    # first, as a Simulation does, or they stay f32 for the rest of the process (test_terms failed)
+    ensure_taichi()
 
     def unwrapped(f):
         f = getattr(f, "__func__", f)
