@@ -20,10 +20,9 @@ _config = {"current": None}
 
 def init_taichi(precision: str = "f64", arch: str = "cpu") -> None:
     """Initialise Taichi for (precision, arch). A later call with other settings
-    re-initialises it, which invalidates every Simulation built before; and the solver's
-    struct types keep the precision of the first one (Taichi fixes `float` when a type is
-    made), so a later f32 run in an f64 process computes its pair sums in f64. For one
-    precision per process, start a new process."""
+    re-initialises it, which invalidates every Simulation built before. The solver's struct
+    types are remade for the precision (solver/structs.py): Taichi fixes `float` when a
+    type is made, and a solver module may have been imported before."""
     import taichi as ti
     config = (precision, arch)
     if _config["current"] == config:
@@ -40,6 +39,8 @@ def init_taichi(precision: str = "f64", arch: str = "cpu") -> None:
         {"offline_cache_max_size_of_files": OFFLINE_CACHE_BYTES}
     ti.init(arch=getattr(ti, arch), default_fp=ti.f64 if precision == "f64" else ti.f32,
             offline_cache=True, log_level=ti.WARN, cfg_optimization=False, **cache)
+    from .solver import structs
+    structs.remake()
     _memoise_front_end()
     _config["current"] = config
 

@@ -18,9 +18,6 @@ def test_source_lines_from_the_code_are_inspects_for_every_solver_function():
 
     import taichi_slosh
     from taichi_slosh.runtime import _function_blocks, _source_lines_from_code
-    # the solver's struct types take Taichi's float when their module is imported: initialised
-    # first, as a Simulation does, or they stay f32 for the rest of the process (test_terms failed)
-    ensure_taichi()
 
     def unwrapped(f):
         f = getattr(f, "__func__", f)
@@ -184,3 +181,68 @@ def test_the_class_body_test_is_taichis_own():
 
     assert [ours == taichis for ours, taichis in answers] == [True] * 4
     assert [taichis for _, taichis in answers] == [False, True, True, True]
+
+
+STRUCT_PRECISION_SCRIPT = """
+import importlib, json, pkgutil, sys
+import numpy as np
+from taichi.lang.struct import StructType
+import taichi_slosh, taichi_slosh.solver
+from taichi_slosh.runtime import init_taichi
+sys.path.insert(0, sys.argv[1])
+from helpers import surge_case
+
+modules = [importlib.import_module(info.name)   # every solver module, before Taichi's initialisation
+           for info in pkgutil.walk_packages(taichi_slosh.solver.__path__, "taichi_slosh.solver.")]
+
+def float_members():
+    def leaves(t):
+        for member in t.members.values():
+            if isinstance(member, StructType):
+                yield from leaves(member)
+            else:
+                yield str(getattr(member, "dtype", member))
+    kinds = {}
+    for module in modules:
+        for name, value in vars(module).items():
+            if isinstance(value, StructType):
+                kinds[module.__name__ + "." + name] = sorted({d for d in leaves(value) if d.startswith("f")})
+    return kinds
+
+sim = taichi_slosh.Simulation(surge_case(dx=0.08, t_end=0.05))
+sim.run()
+np.save(sys.argv[2], sim.positions())
+print(json.dumps({"f64": float_members()}))
+init_taichi("f32")
+print(json.dumps({"f32": float_members()}))
+"""
+
+
+def test_the_solver_struct_types_take_the_runs_precision_when_imported_before_taichi(tmp_path):
+    """A script that imports the solver before its first Simulation (as pytest's collection
+    does) got f32 pair sums and frame values in an f64 run; its positions now match this
+    process's to the bit, and a re-initialisation for f32 makes the types f32."""
+    import json
+    import subprocess
+    import sys
+
+    import numpy as np
+    import taichi_slosh as ts
+    from helpers import surge_case
+
+    script = tmp_path / "imports_first.py"
+    script.write_text(STRUCT_PRECISION_SCRIPT)
+    out = subprocess.run([sys.executable, str(script), os.path.dirname(__file__), str(tmp_path / "x.npy")],
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr[-3000:]
+    kinds = {}
+    for line in out.stdout.splitlines():
+        if line.startswith("{"):
+            kinds.update(json.loads(line))
+    assert len(kinds["f64"]) >= 10, kinds
+    assert all(v == ["f64"] for v in kinds["f64"].values()), kinds["f64"]
+    assert all(v == ["f32"] for v in kinds["f32"].values()), kinds["f32"]
+
+    sim = ts.Simulation(surge_case(dx=0.08, t_end=0.05))
+    sim.run()
+    np.testing.assert_array_equal(np.load(tmp_path / "x.npy"), sim.positions())

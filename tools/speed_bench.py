@@ -197,9 +197,8 @@ def main(argv=None):
     ]
     for label, case in variants:
         result["terms"].append(term_row(label, case, args.steps, args.arch))
-    # f32 in a process of its own (it prints its row): the solver's struct types take the
-    # precision Taichi had when they were first imported, so an f32 run after f64 ones in one
-    # process mixes the two
+    # f32 in a process of its own (it prints its row), as an f32 run would be: re-initialising
+    # Taichi here would invalidate the f64 Simulations above
     out = subprocess.run([sys.executable, os.path.abspath(__file__), "--f32-line", "--steps", str(args.steps),
                           "--arch", args.arch], capture_output=True, text=True, check=True)
     lines = out.stdout.strip().splitlines()

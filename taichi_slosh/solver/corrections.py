@@ -4,22 +4,23 @@ import taichi as ti
 
 from . import status, terms as physics
 from .kernel import DIM
+from .structs import matrix, struct, vector
 
-GradientSums = ti.types.struct(
-    v=ti.types.vector(DIM, float),        # v_i
-    rho=float,                            # rho_i
-    M=ti.types.matrix(DIM, DIM, float),   # sum V_j grad W (x) (x_j - x_i): L_i^-1
-    G=ti.types.matrix(DIM, DIM, float),   # sum V_j (v_j - v_i) (x) grad W: grad v
-    D=ti.types.vector(DIM, float),        # sum V_j (rho_j - rho_i) grad W: grad rho
-    support=float,                        # sum V_j W_ij, self included: 1 inside the fluid (KGC only)
+GradientSums = struct(
+    v=vector(DIM),        # v_i
+    rho=float,            # rho_i
+    M=matrix(DIM, DIM),   # sum V_j grad W (x) (x_j - x_i): L_i^-1
+    G=matrix(DIM, DIM),   # sum V_j (v_j - v_i) (x) grad W: grad v
+    D=vector(DIM),        # sum V_j (rho_j - rho_i) grad W: grad rho
+    support=float,        # sum V_j W_ij, self included: 1 inside the fluid (KGC only)
     # the hyperviscosity's Laplacian, over the fluid alone: sum_j k_ij v_ij / m_i and sum_j k_ij x_ij / m_i
     # (terms.laplacian_weight), and M and sum V_j (v_j - v_i) (x) grad W for the velocity's linear part
     # (with it, M and G above hold the wall pairs' shares until `finish`)
-    laplacian_v=ti.types.vector(DIM, float), laplacian_x=ti.types.vector(DIM, float),
-    fluid_M=ti.types.matrix(DIM, DIM, float), fluid_G=ti.types.matrix(DIM, DIM, float),
+    laplacian_v=vector(DIM), laplacian_x=vector(DIM),
+    fluid_M=matrix(DIM, DIM), fluid_G=matrix(DIM, DIM),
 )
 
-ShepardSums = ti.types.struct(mass=float, volume=float)   # sum m_j W_ij, sum V_j W_ij
+ShepardSums = struct(mass=float, volume=float)   # sum m_j W_ij, sum V_j W_ij
 
 
 @ti.data_oriented

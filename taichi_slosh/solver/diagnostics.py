@@ -4,9 +4,10 @@ import taichi as ti
 from . import terms as physics
 from .kernel import DIM
 from .particles import real_array
+from .structs import struct, vector
 
-LinearGradient = ti.types.struct(f=float, grad=ti.types.vector(DIM, float))
-SupportSums = ti.types.struct(mass=float, gradient=ti.types.vector(DIM, float))
+LinearGradient = struct(f=float, grad=vector(DIM))
+SupportSums = struct(mass=float, gradient=vector(DIM))
 SURFACE_GRADIENT = 0.3   # h |sum_j V_j grad W_ij|: 0 on a full lattice, 0.59 on its top row
 
 

@@ -15,9 +15,9 @@ import taichi as ti
 
 from ..settings import Harmonic, HarmonicSum
 from .kernel import DIM
+from .structs import struct, vector
 
-Frame = ti.types.struct(gravity=ti.types.vector(DIM, float), angular_velocity=float,
-                        angular_acceleration=float)
+Frame = struct(gravity=vector(DIM), angular_velocity=float, angular_acceleration=float)
 
 
 def frame_at(case, t: float) -> tuple[float, float, float, float]:

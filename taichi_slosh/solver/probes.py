@@ -19,8 +19,9 @@ from ..probe_kinds import PRESSURE, WAVE_GAUGE
 from ..settings import Case
 from .geometry import compressed_height
 from .kernel import DIM
+from .structs import struct
 
-PointSums = ti.types.struct(colour=float, weight=float, pressure=float)
+PointSums = struct(colour=float, weight=float, pressure=float)
 
 
 @ti.data_oriented

@@ -6,17 +6,18 @@ from . import terms as physics
 from .frame import rotating_frame_acceleration
 from .geometry import bulk_viscosity
 from .kernel import DIM
+from .structs import matrix, struct, vector
 
-ContinuityState = ti.types.struct(
-    v=ti.types.vector(DIM, float), rho=float,
-    C=ti.types.matrix(DIM, DIM, float),     # sum m_j v_ij (x) grad W: the KGC rate is L_i : C
-    gravity=ti.types.vector(DIM, float),    # for the hydrostatic form of the diffusion
-    grad_rho=ti.types.vector(DIM, float),   # for its renormalised form
+ContinuityState = struct(
+    v=vector(DIM), rho=float,
+    C=matrix(DIM, DIM),     # sum m_j v_ij (x) grad W: the KGC rate is L_i : C
+    gravity=vector(DIM),    # for the hydrostatic form of the diffusion
+    grad_rho=vector(DIM),   # for its renormalised form
     drho=float)
 
-MomentumState = ti.types.struct(
-    v=ti.types.vector(DIM, float), rho=float, inverse_rho=float, p=float, L=ti.types.matrix(DIM, DIM, float),
-    R=ti.types.matrix(DIM, DIM, float), G=ti.types.matrix(DIM, DIM, float), acc=ti.types.vector(DIM, float))
+MomentumState = struct(
+    v=vector(DIM), rho=float, inverse_rho=float, p=float, L=matrix(DIM, DIM),
+    R=matrix(DIM, DIM), G=matrix(DIM, DIM), acc=vector(DIM))
 
 
 @ti.data_oriented

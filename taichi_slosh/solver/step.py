@@ -37,6 +37,7 @@ from .pairs import Neighbours
 from .particles import FluidParticles, TermSet
 from .probes import ProbeSet
 from .rates import ContinuityState, Rates
+from .structs import struct
 from .walls import CoupledWalls, place_walls
 
 STATUS_BLOCK = 64   # particles per reduction block of the step's maxima
@@ -53,8 +54,8 @@ T, DT, NEXT_DT, GX, GY, ANGULAR_VELOCITY, ANGULAR_ACCELERATION, STEP_NUMBER, T_S
 CLOCK_SLOTS = 13
 REPORT_SLOTS = status.SLOTS + 2 + MAX_STEPS   # the status, the next dt, the steps taken, their dts
 
-StepArgs = ti.types.struct(dt=float, frame=Frame, shepard=ti.i32)
-FirstPassState = ti.types.struct(gradient=GradientSums, continuity=ContinuityState)
+StepArgs = struct(dt=float, frame=Frame, shepard=ti.i32)
+FirstPassState = struct(gradient=GradientSums, continuity=ContinuityState)
 
 
 @ti.data_oriented

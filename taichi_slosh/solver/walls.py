@@ -25,6 +25,7 @@ from . import terms as physics
 from .frame import rotating_frame_acceleration
 from .geometry import bulk_viscosity, column_rows, column_tops, compressed_height, spacing
 from .kernel import DIM
+from .structs import matrix, struct, vector
 
 REPULSIVE, GHOST = 0, 1
 NO_TIP = 1e30
@@ -141,12 +142,12 @@ def place_walls(case: Case, sound_speed: float | None = None) -> WallLayout:
 
 
 # ------------------------------------------------------------------------------ the model
-WallSums = ti.types.struct(
-    moment=ti.types.matrix(3, 3, float),   # MLS: sum V W P P^T with P = (1, x_j - x_b); Shepard: [0, 0] only
-    rhs=ti.types.matrix(3, 3, float),      # sum V W P q^T, q = (scalar, v_x, v_y)
-    body_force=ti.types.vector(DIM, float),  # at the virtual particle, for the Adami term
-    low=float, high=float,                 # MLS: the range of the scalar seen, for its bound
-    bulk=ti.i32,                           # whether the fluid's bulk-viscous pressure is carried
+WallSums = struct(
+    moment=matrix(3, 3),       # MLS: sum V W P P^T with P = (1, x_j - x_b); Shepard: [0, 0] only
+    rhs=matrix(3, 3),          # sum V W P q^T, q = (scalar, v_x, v_y)
+    body_force=vector(DIM),    # at the virtual particle, for the Adami term
+    low=float, high=float,     # MLS: the range of the scalar seen, for its bound
+    bulk=ti.i32,               # whether the fluid's bulk-viscous pressure is carried
 )
 
 
