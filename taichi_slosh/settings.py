@@ -169,6 +169,9 @@ class Numerics:
     precision: str = "f64"
     probe_interval: float = 0.01     # s between probe samples
     snapshot_interval: float = 0.1   # s between particle snapshots; 0: none
+    neighbour_skin: float = 0.0      # dx: the pair list holds the pairs within 2h + this, and is kept
+                                     # (no sort, no cell walk) until a particle may have moved half of it;
+                                     # 0: sorted and listed every step (solver/pairs.py)
 
 
 @dataclass
@@ -695,6 +698,7 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _fraction_range(n.viscous_factor, "numerics.viscous_factor", 0.01, 1.0)
     _fraction_range(n.density_variation, "numerics.density_variation", 1e-4, 0.1)
     _fraction_range(n.position_jitter, "numerics.position_jitter", 0.0, 0.25)
+    _fraction_range(n.neighbour_skin, "numerics.neighbour_skin", 0.0, 1.0)
     _check(n.jitter_seed >= 0, f"numerics.jitter_seed: must be a non-negative integer, got {n.jitter_seed!r}")
     _check(n.precision in ("f32", "f64"), f"numerics.precision: must be f32 or f64, got {n.precision!r}")
     _positive(n.probe_interval, "numerics.probe_interval", "s")

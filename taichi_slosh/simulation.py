@@ -121,7 +121,9 @@ class Simulation:
     def refresh(self) -> None:
         """Recompute what derives from the particle state (cell order, wall values,
         corrections, rates) after it was edited in the fields: two steps of length zero, as
-        the density diffusion uses the previous step's density gradient."""
+        the density diffusion uses the previous step's density gradient. A kept pair list
+        is made anew (the edit may have moved particles)."""
+        self.solver.drop_pair_list()
         self._advance(1, math.inf, math.inf, 0.0, count=False)
         self._advance(1, math.inf, math.inf, 0.0, count=False)
 
@@ -325,5 +327,6 @@ class Simulation:
             "centre_of_mass": [float(v) for v in centre],
             "centre_of_mass_drift": [float(v) for v in centre - self._centre0],
             "compiled_terms": s.terms.compiled(),
+            "pair_lists_made": s.pair_lists_made(self.steps),
             **({"density_consistency": self.density_consistency()} if consistency else {}),
         }

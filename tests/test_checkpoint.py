@@ -115,12 +115,15 @@ def test_a_killed_run_is_read_live_and_resumed_bit_for_bit(tmp_path, capsys):
     assert "motion.surge.file" in capsys.readouterr().err
 
 
-def test_state_holds_every_field_that_carries_over(tmp_path):
+@pytest.mark.parametrize("skin", [0.0, 0.2])
+def test_state_holds_every_field_that_carries_over(tmp_path, skin):
     """The paper's scheme (KGC, eddy viscosity, Shepard every 30 steps) in a moving tank:
-    a run restored from the state at an arbitrary step continues bit for bit."""
+    a run restored from the state at an arbitrary step continues bit for bit; with a skin,
+    mid-way through a kept pair list, which the state then holds."""
     import taichi_slosh as ts
     case = surge_case(dx=0.05, t_end=0.06, preset="improved")
     case.features.density_correction_interval = 7
+    case.numerics.neighbour_skin = skin
     whole = ts.Simulation(case)
     whole._record()                  # the t = 0 sample, as advance_to takes it
     while whole.steps < 23:          # between Shepard passes, mid probe interval
@@ -131,6 +134,10 @@ def test_state_holds_every_field_that_carries_over(tmp_path):
     assert {"fluid.x", "fluid.v", "fluid.rho", "fluid.acc", "fluid.pid", "fluid.nu_t", "fluid.L"} <= set(arrays)
     # what every step sets before reading it stays out, so a checkpoint of an older revision loads
     assert not {"fluid.inverse_rho", "fluid.p", "walls.inverse_rho", "pairs.gradient_factor"} & set(arrays)
+    kept = {"pairs.neighbour", "pairs.count", "list_state"}
+    assert kept <= set(arrays) if skin else not kept & set(arrays)
+    if skin:
+        assert arrays["list_state"][0] == 1.0   # step 24 keeps the list of an earlier step
     whole.run()                      # reading the state changed nothing: this is the uninterrupted run
     second = ts.Simulation(case)
     second.restore(numbers, arrays, series)

@@ -148,3 +148,10 @@ def test_two_corrections_of_the_pressure_term_are_refused(capsys):
     assert "features.reverse_kgc" in err and "kgc=off" in err
     assert main(["pitch", "--set", "continuity_walls=sideways"]) == 2
     assert "features.continuity_walls" in capsys.readouterr().err
+
+
+def test_a_pair_list_skin_outside_its_range_is_refused(capsys):
+    assert main(["pitch", "--set", "numerics.neighbour_skin=1.5"]) == 2
+    assert "numerics.neighbour_skin: must lie in [0.0, 1.0], got 1.5" in capsys.readouterr().err
+    assert main(["pitch", "--set", "neighbour_skin=-0.1"]) == 2
+    assert "numerics.neighbour_skin: must lie in [0.0, 1.0], got -0.1" in capsys.readouterr().err

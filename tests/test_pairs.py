@@ -1,6 +1,7 @@
 """The step's pair list against the cell walk it replaces."""
 
 import numpy as np
+import pytest
 import taichi as ti
 
 import taichi_slosh as ts
@@ -9,11 +10,12 @@ from taichi_slosh.solver.walls import NO_TIP
 from helpers import surge_case
 
 
-def rates_after_a_clump(monkeypatch, capacity_factor):
+def rates_after_a_clump(monkeypatch, capacity_factor, skin=0.0):
     """Rates of a short surge in which 90 particles were pushed into one spot, more
     neighbours than the list holds at the default capacity for some of them."""
     monkeypatch.setattr(pairs, "LIST_CAPACITY_FACTOR", {kind: capacity_factor for kind in pairs.LIST_CAPACITY_FACTOR})
-    case = surge_case(dx=0.04, t_end=0.1, preset="consistent")
+    case = ts.apply_overrides(surge_case(dx=0.04, t_end=0.1, preset="consistent"),
+                              settings={"numerics.neighbour_skin": skin})
     sim = ts.Simulation(case)
     sim.run()
     x = sim.solver.fluid.x.to_numpy()
@@ -221,6 +223,42 @@ def test_a_particle_with_exactly_the_lists_room_keeps_every_pair(monkeypatch):
     room = int(crowded[len(crowded) // 2])   # a count that some particles have
     drho, acc, count, capacity = rates_after_a_clump(monkeypatch, (room - 0.5) / lattice)
     assert capacity == room and (count == capacity).sum() >= 1
+    walked_drho, walked_acc, _, _ = rates_after_a_clump(monkeypatch, 0.01)
+    assert np.abs(drho - walked_drho).max() <= 1e-9 * np.abs(walked_drho).max()
+    assert np.abs(acc - walked_acc).max() <= 1e-9 * np.abs(walked_acc).max()
+
+
+@pytest.mark.parametrize("preset", ["consistent", "improved"])
+def test_a_kept_pair_list_gives_the_run_of_a_list_made_every_step(preset):
+    """numerics.neighbour_skin: the list holds the pairs within 2h + skin and is kept, with the
+    particles unsorted, while none can have moved half the skin; every pass tests each pair's
+    distance and wall side. The pairs within 2h are then those of a list made every step, so
+    the run is the same to round-off (the order of the sums). Wendland and its vectorised first
+    pass (consistent); the cubic spline and its stored factors (improved)."""
+    from taichi_slosh.solver.step import RELISTS
+    case = surge_case(dx=0.04, t_end=0.4, preset=preset)
+    every = ts.Simulation(ts.apply_overrides(case, settings={"numerics.neighbour_skin": 0.0}))
+    every.run()
+    kept = ts.Simulation(ts.apply_overrides(case, settings={"numerics.neighbour_skin": 0.3}))
+    kept.run()
+    assert kept.steps == every.steps
+    made = kept.stats(consistency=False)["pair_lists_made"]
+    assert made == kept.solver.list_state[RELISTS] and 3 <= made <= kept.steps / 10
+    assert every.stats(consistency=False)["pair_lists_made"] == every.steps
+    assert np.abs(kept.positions() - every.positions()).max() < 1e-13           # m
+    assert np.abs(kept.velocities() - every.velocities()).max() < 1e-12         # m/s
+    assert np.abs(kept.densities() - every.densities()).max() < 1e-9            # kg/m^3
+    for name in ("gauge", "wall"):
+        (t, v), (t_every, v_every) = kept.probe(name), every.probe(name)
+        assert len(t) == len(t_every) and np.abs(t - t_every).max() < 1e-12     # dt: of the maxima
+        assert np.abs(v - v_every).max() <= 1e-9 * np.abs(v_every).max()
+
+
+def test_an_edit_of_the_positions_drops_a_kept_list(monkeypatch):
+    """A clump pushed in from the host (Simulation.refresh) is listed anew, so its rates are the
+    walk's, as without a skin; a kept list would miss the new pairs."""
+    drho, acc, count, capacity = rates_after_a_clump(monkeypatch, 3.0, skin=0.3)
+    assert count.max() > 3 * np.median(count)   # the clump's pairs are listed (28 at most before)
     walked_drho, walked_acc, _, _ = rates_after_a_clump(monkeypatch, 0.01)
     assert np.abs(drho - walked_drho).max() <= 1e-9 * np.abs(walked_drho).max()
     assert np.abs(acc - walked_acc).max() <= 1e-9 * np.abs(walked_acc).max()

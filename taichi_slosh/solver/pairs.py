@@ -27,12 +27,24 @@ again, and the first pass, storing nothing per pair, runs four pairs at a time (
 LLVM: 6.2-6.4 ms against 9.0-9.2 at 20k particles on one thread, the momentum 8% slower). A
 particle with more neighbours than the list holds walks instead.
 
+A kept list (numerics.neighbour_skin, in dx): the list holds the pairs
+within 2h + skin, and the step keeps it, with the particles left unsorted, while none can have
+moved half the skin since it was made (Verlet's list; step.py bounds each drift by dt (max|v| +
+dt/2 max|a|) of the last step). Two particles within 2h now were then within 2h + skin, so
+every pair a pass needs is in the list; each pass tests each listed pair's distance and wall
+side. The cells are (2h + skin) / SPAN wide, so a walk of the kept bins (the walls' values, the
+probes, a particle with more pairs than the room) still finds every particle within 2h of it.
+The sort and the list's cell walk, about half of the first pass, then run every 6-18 steps on
+`surge_t13` and every 2-6 on the 30-degree `pitch`. The pairs within 2h are those of a list
+made every step, so a run differs from one by the order of its sums (round-off).
+
 A momentum whose pair term is antisymmetric (m_i a_i from j = -m_j a_j from i) goes through
 `each_listed_antisymmetric`: each fluid pair of two listed particles is computed once, by the
 lower index, which adds the upper one's share to its acceleration there and then. The list is
-symmetric (a pair is r2 < (2h)^2 both ways, bit for bit, and both walk the cells within SPAN
-of each other's clamped cell), and the particles are sorted by cell, x-major: the upper
-partners of a particle in cell column c lie in columns c to c + SPAN. So the step runs the
+symmetric (a pair is r2 < (2h + skin)^2 both ways, bit for bit, and both walk the cells within
+SPAN of each other's clamped cell), and the particles are sorted by cell, x-major, when the list
+is made: the upper partners of a particle in cell column c lie in columns c to c + SPAN, of the
+bins the list was made with. So the step runs the
 momentum in stripes of STRIPE >= SPAN columns, the even stripes and then the odd ones: a
 stripe writes only to itself and the next, one worker runs a stripe in index order, and the
 sums come out the same whichever thread ran what.
@@ -61,7 +73,7 @@ class Neighbours:
     # factors add n x 48 floats)
     rebuilt_each_step = ("neighbour", "fluid_count", "lower_count", "count", "gradient_factor")
 
-    def __init__(self, fluid, fluid_grid, walls, wall_grid, kernel, dx: float):
+    def __init__(self, fluid, fluid_grid, walls, wall_grid, kernel, dx: float, skin: float = 0.0):
         support = 2.0 * kernel.h
         self.kernel = kernel
         self.fluid = fluid
@@ -69,7 +81,14 @@ class Neighbours:
         self.walls = walls
         self.wall_grid = wall_grid
         self.support2 = support * support
-        self.capacity = max(1, int(math.ceil(LIST_CAPACITY_FACTOR[kernel.kind] * math.pi * (support / dx) ** 2)))
+        # with a skin the list is kept over steps (module docstring): it holds the pairs within
+        # 2h + skin, every pass tests each pair's distance and the wall's side, and a checkpoint
+        # keeps it (and the bins it was made with)
+        self.keeps = skin > 0
+        self.reach2 = (support + skin) ** 2
+        self.capacity = max(1, int(math.ceil(LIST_CAPACITY_FACTOR[kernel.kind] * math.pi * ((support + skin) / dx) ** 2)))
+        if self.keeps:
+            self.rebuilt_each_step = ("gradient_factor",)
         n = max(fluid.n, 1)
         # fluid j, then virtual b; and a last slot that takes the candidates after a full list
         self.neighbour = ti.field(ti.i32, (n, self.capacity + 1))
@@ -86,10 +105,11 @@ class Neighbours:
         self.h = kernel.h
 
     @ti.func
-    def each_recording(self, i, task: ti.template(), state: ti.template()):
-        """`each` for fluid particle i, listing its pairs first (the step's first pass over
-        the fluid, after the sort)."""
-        self.record(i)
+    def each_recording(self, i, task: ti.template(), state: ti.template(), relist):
+        """`each` for fluid particle i, listing its pairs first where relist (the step's first
+        pass over the fluid, after the sort; a kept list is not listed again)."""
+        if relist:
+            self.record(i)
         self._each_listed(i, task, state, True, False)
 
     @ti.func
@@ -118,8 +138,8 @@ class Neighbours:
                 if count > self.capacity:   # it walks its cells
                     break
                 r2 = (x - points[j]).norm_sqr()
-                pair = ti.select(r2 < self.support2, ti.select(r2 > 0.0, 1, 0), 0)
-                if ti.static(virtual):
+                pair = ti.select(r2 < self.reach2, ti.select(r2 > 0.0, 1, 0), 0)
+                if ti.static(virtual and not self.keeps):   # a kept list's passes test the side
                     pair = ti.select(self.walls.faces(j, x), pair, 0)
                 self.neighbour[i, ti.min(count, self.capacity)] = j
                 if ti.static(not virtual):
@@ -203,7 +223,10 @@ class Neighbours:
                 x_ij = x - points[j]
                 r2 = x_ij.norm_sqr()
                 visit = True
-                if not listed:
+                tested = not listed
+                if ti.static(self.keeps):
+                    tested = True
+                if tested:
                     visit = 0.0 < r2 < self.support2
                     if ti.static(virtual):
                         if visit:
@@ -236,7 +259,9 @@ class Neighbours:
     def _listed_first_pass(self, i, x, first, last, task: ti.template(), state: ti.template()):
         """The first pass over particle i's listed fluid pairs: with no branch and no store in
         the loop (the task's sums are its state's), LLVM vectorises it four pairs wide, and
-        reorders the sums (round-off). A store of each pair's factor kept it scalar."""
+        reorders the sums (round-off). A store of each pair's factor kept it scalar. A kept
+        list's pairs beyond 2h add exact zeros: every term of this pass carries W or grad W,
+        which the Wendland kernel clamps to zero there (kernel.py)."""
         for k in range(first, last):
             j = self.neighbour[i, k]
             x_ij = x - self.fluid.x[j]

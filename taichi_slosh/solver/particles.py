@@ -166,9 +166,8 @@ class FluidParticles:
         self.pid_s[i] = self.pid[i]
 
     @ti.func
-    def reorder(self, k, order: ti.template()):
-        """Move the staged particle order[k] to slot k."""
-        i = order[k]
+    def reorder(self, k, i):
+        """Move the staged particle i to slot k."""
         self.x[k] = self.x_s[i]
         self.v[k] = self.v_s[i]
         self.set_density(k, self.rho_s[i])

@@ -105,11 +105,11 @@ class Rates:
         self.fluid_set.drho[i] = drho
 
     @ti.func
-    def density_rate(self, i, pairs: ti.template(), frame):
+    def density_rate(self, i, pairs: ti.template(), frame, relist):
         """Eq. (5) for particle i as the step's first pass over the fluid (a case without the
-        gradient pass)."""
+        gradient pass); relist: its pairs are listed first (Neighbours.each_recording)."""
         s = self.continuity_begin(i, frame)
-        pairs.each_recording(i, self.continuity, s)
+        pairs.each_recording(i, self.continuity, s, relist)
         self.continuity_finish(i, s)
 
     # ---------------------------------------------------------------- Eq. (6), (24)

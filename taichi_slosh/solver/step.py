@@ -2,9 +2,9 @@
 variable, so that the acoustic mode (rho' ~ -div v, v' ~ -grad p) is integrated
 symplectically:
     v += dt/2 a, x += dt v                       drift      (checks: inside tank, baffles; counts cells)
-    re-bin and reorder fluid by cell             sort
+    re-bin and reorder fluid by cell             sort       (a kept pair list: when it is made anew)
     virtual particle values from the fluid       walls      (Eq. 29-30)
-    one walk per particle, which lists its pairs first pass
+    one walk per particle, which lists its pairs first pass (... where the list is made anew)
       L_i, grad v, Reynolds stresses              (KGC, turbulence, renormalised diffusion only)
       drho(x, v)                                 (Eq. 5, delta-SPH)
     rho += dt drho
@@ -52,9 +52,14 @@ BULK_STEP_FACTOR = 0.75
 # step's end, its number (0: no Shepard), where the launch stops, and the steps it took
 T, DT, NEXT_DT, GX, GY, ANGULAR_VELOCITY, ANGULAR_ACCELERATION, STEP_NUMBER, T_STOP, T_END, STEPS, DONE, STOP = range(13)
 CLOCK_SLOTS = 13
+# the kept pair list (numerics.neighbour_skin > 0; Solver.list_state, f64): whether this step keeps
+# it, how far a particle may have moved since it was made, the last step's max |v| and |a|, whether
+# there is one, and how many steps have made one
+KEEP, MOVED, SPEED, ACCELERATION, LISTED, RELISTS = range(6)
+LIST_SLOTS = 6
 REPORT_SLOTS = status.SLOTS + 2 + MAX_STEPS   # the status, the next dt, the steps taken, their dts
 
-StepArgs = struct(dt=float, frame=Frame, shepard=ti.i32)
+StepArgs = struct(dt=float, frame=Frame, shepard=ti.i32, relist=ti.i32)
 FirstPassState = struct(gradient=GradientSums, continuity=ContinuityState)
 
 
@@ -103,6 +108,7 @@ class Solver:
         self.dx = n.dx
         self.h = case.h_factor * n.dx
         self.support = 2.0 * self.h
+        self.skin = n.neighbour_skin * n.dx
         self.kernel = SmoothingKernel.for_case(case)
         self.sound_speed = sound_speed
         self.rho0 = case.fluid.density
@@ -117,17 +123,21 @@ class Solver:
         self.viscosity = case.fluid.viscosity
 
         layout = place_walls(case, sound_speed)
-        pad = (layout.depth.max() if len(layout.depth) else 0.0) + self.support
+        reach = self.support + self.skin   # the pair list's radius
+        pad = (layout.depth.max() if len(layout.depth) else 0.0) + reach
         lower, upper = (-pad, -pad), (self.tank[0] + pad, self.tank[1] + pad)
-        self.fluid_grid = CellGrid(lower, upper, self.support, len(fluid.position))
-        self.wall_grid = CellGrid(lower, upper, self.support, len(layout.position))
+        # cells of reach / SPAN: a walk of the bins a kept list was made with still finds every
+        # particle within 2h of the walker, each having moved less than half the skin since
+        self.fluid_grid = CellGrid(lower, upper, reach, len(fluid.position))
+        self.wall_grid = CellGrid(lower, upper, reach, len(layout.position))
+        self.list_state = ti.field(ti.f64, LIST_SLOTS) if self.skin > 0 else None
         c2 = sound_speed**2
         rho = self.rho0 * (1.0 + case.fluid.gravity * fluid.depth / c2)
         loader = FieldLoader()
         self.fluid = FluidParticles(fluid.position, fluid.mass, rho, self.terms, loader)
         self.walls = CoupledWalls(case, layout, self.wall_grid.bin_static(layout.position, loader), self.fluid,
                                   self.terms, self.kernel, sound_speed, tuple(float(v) for v in case.motion.centre), loader)
-        self.pairs = Neighbours(self.fluid, self.fluid_grid, self.walls, self.wall_grid, self.kernel, n.dx)
+        self.pairs = Neighbours(self.fluid, self.fluid_grid, self.walls, self.wall_grid, self.kernel, n.dx, self.skin)
         self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.kernel, self.status)
         self.shepard = ShepardFilter(self.fluid, self.walls, self.kernel)
         self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, sound_speed)
@@ -165,6 +175,16 @@ class Solver:
         """Repulsive particles from the fluid, then ghosts (which read the wet repulsive ones)."""
         kinds = (0, 1) if self.terms.ghost_layers else (0,)
         return [Phase(self.wall_values.body, self.walls.n, param=ghost + 2 * for_momentum) for ghost in kinds]
+
+    def pair_lists_made(self, steps: int) -> int:
+        """How many of the run's steps sorted the fluid and listed its pairs: every one
+        without a skin."""
+        return steps if self.list_state is None else int(self.list_state[RELISTS])
+
+    def drop_pair_list(self) -> None:
+        """The next step sorts and lists the pairs anew (numerics.neighbour_skin > 0)."""
+        if self.list_state is not None:
+            self.list_state[LISTED] = 0.0
 
     @property
     def steps_per_launch(self) -> int:
@@ -222,10 +242,13 @@ class Solver:
         if ti.static(interval > 0):
             number = ti.cast(c[STEP_NUMBER], ti.i32)
             shepard = ti.select(number > 0 and number % interval == 0, 1, 0)
+        relist = 1
+        if ti.static(self.skin > 0):
+            relist = ti.select(self.list_state[KEEP] > 0.0, 0, 1)
         return StepArgs(dt=ti.cast(c[DT], float),
                         frame=make_frame(ti.cast(c[GX], float), ti.cast(c[GY], float),
                                          ti.cast(c[ANGULAR_VELOCITY], float), ti.cast(c[ANGULAR_ACCELERATION], float)),
-                        shepard=shepard)
+                        shepard=shepard, relist=relist)
 
     @ti.func
     def stopped(self):
@@ -234,9 +257,18 @@ class Solver:
     @ti.func
     def _start_step(self, t, dt):
         """The clock of a step from t of length dt: with the motion on the device, the frame
-        at its end."""
+        at its end. With a skin, whether the step keeps the pair list: while no particle can
+        have moved half the skin since it was made, every pair within 2h is in it (the drift
+        moves a particle by dt |v + dt/2 a| <= dt (max|v| + dt/2 max|a|) of the last step)."""
         c = ti.static(self.clock)
         c[DT] = dt
+        if ti.static(self.skin > 0):
+            kept = ti.static(self.list_state)
+            moved = kept[MOVED] + dt * (kept[SPEED] + 0.5 * dt * kept[ACCELERATION])
+            keep = kept[LISTED] > 0.0 and moved < ti.static(0.5 * self.skin)
+            kept[KEEP] = ti.select(keep, 1.0, 0.0)
+            kept[MOVED] = ti.select(keep, moved, 0.0)
+            kept[RELISTS] += ti.select(keep, 0.0, 1.0)
         if ti.static(self.motion.available):
             frame = self.motion.frame_at(t + dt)
             for k in ti.static(range(4)):
@@ -272,6 +304,11 @@ class Solver:
             self.reported[k] = st[k]
         c[NEXT_DT] = self.dt_bound(ti.cast(st[status.MAX_SPEED], ti.f64), ti.cast(st[status.MAX_ACCELERATION], ti.f64),
                                    ti.cast(st[status.MAX_EDDY_VISCOSITY], ti.f64))
+        if ti.static(self.skin > 0):
+            kept = ti.static(self.list_state)
+            kept[SPEED] = ti.cast(st[status.MAX_SPEED], ti.f64)
+            kept[ACCELERATION] = ti.cast(st[status.MAX_ACCELERATION], ti.f64)
+            kept[LISTED] = 1.0
         self._clear_maxima()
         done = ti.cast(c[DONE], ti.i32)
         self.step_dt[done] = c[DT]
@@ -291,11 +328,15 @@ class Solver:
     # ---------------------------------------------------------------- the phases, per item
     @ti.func
     def _sort(self, _, args):
-        self.fluid_grid.bin_counted(self.fluid.n)
+        if args.relist:
+            self.fluid_grid.bin_counted(self.fluid.n)
 
     @ti.func
     def _reorder(self, k, args):
-        self.fluid.reorder(k, self.fluid_grid.order)
+        source = k   # a kept list keeps the order it was made in
+        if args.relist:
+            source = self.fluid_grid.order[k]
+        self.fluid.reorder(k, source)
 
     @ti.func
     def _density_update(self, i, args):
@@ -320,11 +361,11 @@ class Solver:
         frame = args.frame
         if ti.static(self.terms.gradients):
             s = FirstPassState(gradient=self.corrections.begin(i), continuity=self.rates.continuity_begin(i, frame))
-            self.pairs.each_recording(i, self.first_pass, s)
+            self.pairs.each_recording(i, self.first_pass, s, args.relist)
             self.corrections.finish(i, s.gradient)
             self.rates.continuity_finish(i, s.continuity)
         else:
-            self.rates.density_rate(i, self.pairs, frame)
+            self.rates.density_rate(i, self.pairs, frame, args.relist)
 
     @ti.func
     def _momentum(self, i, args):
@@ -351,7 +392,8 @@ class Solver:
         old = self.fluid.x[i]
         new = old + dt * v
         self.fluid.stage(i, new, v)
-        self.fluid_grid.count_in(i, new)
+        if args.relist:
+            self.fluid_grid.count_in(i, new)
         if not (-e <= new[0] <= L + e and -e <= new[1] <= H + e):
             self.flag(status.LEFT_TANK, i)
         if ti.static(self.terms.baffles):
