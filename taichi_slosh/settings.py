@@ -169,7 +169,7 @@ class Numerics:
     precision: str = "f64"
     probe_interval: float = 0.01     # s between probe samples
     snapshot_interval: float = 0.1   # s between particle snapshots; 0: none
-    neighbour_skin: float = 0.0      # dx: the pair list holds the pairs within 2h + this, and is kept
+    neighbour_skin: float = 0.3      # dx: the pair list holds the pairs within 2h + this, and is kept
                                      # (no sort, no cell walk) until a particle may have moved half of it;
                                      # 0: sorted and listed every step (solver/pairs.py)
 

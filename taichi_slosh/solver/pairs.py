@@ -27,7 +27,7 @@ again, and the first pass, storing nothing per pair, runs four pairs at a time (
 LLVM: 6.2-6.4 ms against 9.0-9.2 at 20k particles on one thread, the momentum 8% slower). A
 particle with more neighbours than the list holds walks instead.
 
-A kept list (numerics.neighbour_skin, in dx): the list holds the pairs
+A kept list (numerics.neighbour_skin, in dx; 0.3 by default): the list holds the pairs
 within 2h + skin, and the step keeps it, with the particles left unsorted, while none can have
 moved half the skin since it was made (Verlet's list; step.py bounds each drift by dt (max|v| +
 dt/2 max|a|) of the last step). Two particles within 2h now were then within 2h + skin, so
