@@ -175,3 +175,11 @@ class FluidParticles:
         self.pid[k] = self.pid_s[i]
         if ti.static(self.terms.density_gradient):
             self.grad_rho_previous[k] = self.grad_rho[i]
+
+    @ti.func
+    def settle(self, k):
+        """`reorder` of particle k to its own slot, where the drift moved it in place (a kept
+        pair list): what the gather sets besides the staged values."""
+        self.set_density(k, self.rho[k])   # 1 / rho: a restored checkpoint does not hold it
+        if ti.static(self.terms.density_gradient):
+            self.grad_rho_previous[k] = self.grad_rho[k]

@@ -333,10 +333,10 @@ class Solver:
 
     @ti.func
     def _reorder(self, k, args):
-        source = k   # a kept list keeps the order it was made in
         if args.relist:
-            source = self.fluid_grid.order[k]
-        self.fluid.reorder(k, source)
+            self.fluid.reorder(k, self.fluid_grid.order[k])
+        else:
+            self.fluid.settle(k)
 
     @ti.func
     def _density_update(self, i, args):
@@ -391,9 +391,12 @@ class Solver:
         v = self.fluid.v[i] + 0.5 * dt * self.fluid.acc[i]
         old = self.fluid.x[i]
         new = old + dt * v
-        self.fluid.stage(i, new, v)
         if args.relist:
+            self.fluid.stage(i, new, v)
             self.fluid_grid.count_in(i, new)
+        else:   # a kept list keeps the order: no staging, no gather
+            self.fluid.x[i] = new
+            self.fluid.v[i] = v
         if not (-e <= new[0] <= L + e and -e <= new[1] <= H + e):
             self.flag(status.LEFT_TANK, i)
         if ti.static(self.terms.baffles):
