@@ -262,3 +262,33 @@ def test_an_edit_of_the_positions_drops_a_kept_list(monkeypatch):
     walked_drho, walked_acc, _, _ = rates_after_a_clump(monkeypatch, 0.01)
     assert np.abs(drho - walked_drho).max() <= 1e-9 * np.abs(walked_drho).max()
     assert np.abs(acc - walked_acc).max() <= 1e-9 * np.abs(walked_acc).max()
+
+
+
+
+def test_walks_of_a_kept_lists_bins_find_every_pair():
+    """The walks that do not use the list (the walls' values, the probes, the diagnostics, a
+    particle with more pairs than the room) go through the bins of a kept list, which the
+    particles may have left by up to half the skin. Here every particle is moved by up to
+    0.45 of the skin after its list was made, and the diagnostics' walk still finds every
+    neighbour within 2h: its sum_j m_j W_ij is the brute-force sum, to round-off, for every
+    particle whose support holds no wall. With cells of 2h / 2 instead of (2h + skin) / 2 it
+    misses pairs near r = 2h."""
+    case = ts.apply_overrides(surge_case(dx=0.04, t_end=0.1, preset="consistent"),
+                              settings={"numerics.neighbour_skin": 1.0})
+    sim = ts.Simulation(case)
+    sim.step()
+    fl, skin, h = sim.solver.fluid, sim.solver.skin, sim.solver.h
+    x = fl.x.to_numpy()
+    rng = np.random.default_rng(5)
+    angle, reach = rng.uniform(0, 2 * np.pi, len(x)), 0.45 * skin * np.sqrt(rng.uniform(0, 1, len(x)))
+    x = x + reach[:, None] * np.column_stack([np.cos(angle), np.sin(angle)])
+    fl.x.from_numpy(x)   # no refresh: the bins stay those of the list
+    sim.diagnostics.density_consistency()
+    walked = sim.diagnostics.mass_sum.to_numpy()
+    r = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=2)
+    brute = (fl.mass.to_numpy()[None, :] * sim.solver.kernel.value_np(r)).sum(axis=1)
+    length = case.tank.length
+    inner = (x[:, 0] > 2 * h + 0.1) & (x[:, 0] < length - 2 * h - 0.1) & (x[:, 1] > 2 * h + 0.1)
+    assert inner.sum() > 100
+    assert np.abs(walked - brute)[inner].max() <= 1e-12 * brute.max()
