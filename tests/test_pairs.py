@@ -292,3 +292,33 @@ def test_walks_of_a_kept_lists_bins_find_every_pair():
     inner = (x[:, 0] > 2 * h + 0.1) & (x[:, 0] < length - 2 * h - 0.1) & (x[:, 1] > 2 * h + 0.1)
     assert inner.sum() > 100
     assert np.abs(walked - brute)[inner].max() <= 1e-12 * brute.max()
+
+
+def test_a_kept_list_holds_every_pair_its_particles_move_into():
+    """Every particle moved by up to 0.45 of the skin after its list was made: the passes
+    over the kept list give the rates of a list made anew (refresh), to round-off; a list of
+    the pairs within 2h alone would miss those that came into reach."""
+    import math
+    case = ts.apply_overrides(surge_case(dx=0.04, t_end=0.1, preset="consistent"),
+                              settings={"numerics.neighbour_skin": 1.0})
+    sim = ts.Simulation(case)
+    sim.step()
+    fl, skin = sim.solver.fluid, sim.solver.skin
+    x = fl.x.to_numpy()
+    rng = np.random.default_rng(7)
+    angle, reach = rng.uniform(0, 2 * np.pi, len(x)), 0.45 * skin * np.sqrt(rng.uniform(0, 1, len(x)))
+    fl.x.from_numpy(x + reach[:, None] * np.column_stack([np.cos(angle), np.sin(angle)]))
+
+    def rates():
+        order = np.argsort(fl.pid.to_numpy())
+        return fl.drho.to_numpy()[order], fl.acc.to_numpy()[order]
+
+    made = sim.solver.pair_lists_made(sim.steps)
+    for _ in range(2):   # what refresh does, less making the list anew
+        sim._advance(1, math.inf, math.inf, 0.0, count=False)
+    assert sim.solver.pair_lists_made(sim.steps) == made   # the list was kept
+    kept_drho, kept_acc = rates()
+    sim.refresh()
+    drho, acc = rates()
+    assert np.abs(kept_drho - drho).max() <= 1e-9 * np.abs(drho).max()
+    assert np.abs(kept_acc - acc).max() <= 1e-9 * np.abs(acc).max()
