@@ -35,8 +35,9 @@ every pair a pass needs is in the list; each pass tests each listed pair's dista
 side. The cells are (2h + skin) / SPAN wide, so a walk of the kept bins (the walls' values, the
 probes, a particle with more pairs than the room) still finds every particle within 2h of it.
 The sort and the list's cell walk, about half of the first pass, then run once in 18 steps
-on `surge_t13` and once in 6 on the 30-degree `pitch` (a skin of 0.1 dx: 6 and 2). The pairs within 2h are those of a list
-made every step, so a run differs from one by the order of its sums (round-off).
+on `surge_t13` and once in 3-6 on `pitch`, whose bore is fast (a skin of 0.1 dx: 6 and 2).
+The pairs within 2h are those of a list made every step, so a run differs from one by the
+order of its sums (round-off).
 
 A momentum whose pair term is antisymmetric (m_i a_i from j = -m_j a_j from i) goes through
 `each_listed_antisymmetric`: each fluid pair of two listed particles is computed once, by the
