@@ -53,10 +53,10 @@ BULK_STEP_FACTOR = 0.75
 T, DT, NEXT_DT, GX, GY, ANGULAR_VELOCITY, ANGULAR_ACCELERATION, STEP_NUMBER, T_STOP, T_END, STEPS, DONE, STOP = range(13)
 CLOCK_SLOTS = 13
 # the kept pair list (numerics.neighbour_skin > 0; Solver.list_state, f64): whether this step keeps
-# it, how far a particle may have moved since it was made, the last step's max |v| and |a|, whether
-# there is one, and how many steps have made one
-KEEP, MOVED, SPEED, ACCELERATION, LISTED, RELISTS = range(6)
-LIST_SLOTS = 6
+# it, how far a particle may have moved since it was made (a whole skin: there is none), the last
+# step's max |v| and |a|, and how many steps have made one
+KEEP, MOVED, SPEED, ACCELERATION, RELISTS = range(5)
+LIST_SLOTS = 5
 REPORT_SLOTS = status.SLOTS + 2 + MAX_STEPS   # the status, the next dt, the steps taken, their dts
 
 StepArgs = struct(dt=float, frame=Frame, shepard=ti.i32, relist=ti.i32)
@@ -130,10 +130,13 @@ class Solver:
         # particle within 2h of the walker, each having moved less than half the skin since
         self.fluid_grid = CellGrid(lower, upper, reach, len(fluid.position))
         self.wall_grid = CellGrid(lower, upper, reach, len(layout.position))
-        self.list_state = ti.field(ti.f64, LIST_SLOTS) if self.skin > 0 else None
         c2 = sound_speed**2
         rho = self.rho0 * (1.0 + case.fluid.gravity * fluid.depth / c2)
         loader = FieldLoader()
+        self.list_state = None
+        if self.skin > 0:
+            self.list_state = ti.field(ti.f64, LIST_SLOTS)
+            loader.put(self.list_state, [self.skin if k == MOVED else 0.0 for k in range(LIST_SLOTS)])
         self.fluid = FluidParticles(fluid.position, fluid.mass, rho, self.terms, loader)
         self.walls = CoupledWalls(case, layout, self.wall_grid.bin_static(layout.position, loader), self.fluid,
                                   self.terms, self.kernel, sound_speed, tuple(float(v) for v in case.motion.centre), loader)
@@ -184,7 +187,7 @@ class Solver:
     def drop_pair_list(self) -> None:
         """The next step sorts and lists the pairs anew (numerics.neighbour_skin > 0)."""
         if self.list_state is not None:
-            self.list_state[LISTED] = 0.0
+            self.list_state[MOVED] = self.skin
 
     @property
     def steps_per_launch(self) -> int:
@@ -265,7 +268,7 @@ class Solver:
         if ti.static(self.skin > 0):
             kept = ti.static(self.list_state)
             moved = kept[MOVED] + dt * (kept[SPEED] + 0.5 * dt * kept[ACCELERATION])
-            keep = kept[LISTED] > 0.0 and moved < ti.static(0.5 * self.skin)
+            keep = moved < ti.static(0.5 * self.skin)
             kept[KEEP] = ti.select(keep, 1.0, 0.0)
             kept[MOVED] = ti.select(keep, moved, 0.0)
             kept[RELISTS] += ti.select(keep, 0.0, 1.0)
@@ -308,7 +311,6 @@ class Solver:
             kept = ti.static(self.list_state)
             kept[SPEED] = ti.cast(st[status.MAX_SPEED], ti.f64)
             kept[ACCELERATION] = ti.cast(st[status.MAX_ACCELERATION], ti.f64)
-            kept[LISTED] = 1.0
         self._clear_maxima()
         done = ti.cast(c[DONE], ti.i32)
         self.step_dt[done] = c[DT]
