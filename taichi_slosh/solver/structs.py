@@ -36,9 +36,13 @@ def _member(spec):
     return spec   # float (cooked by Taichi), an integer type, or a struct made here
 
 
+def _cooked(members: dict) -> dict:
+    return {name: _member(spec) for name, spec in members.items()}
+
+
 def struct(**members) -> StructType:
     """ti.types.struct(**members), with vector(n) and matrix(n, m) for the float ones."""
-    made = StructType(**{name: _member(spec) for name, spec in members.items()})
+    made = StructType(**_cooked(members))
     _made.append((made, members))
     return made
 
@@ -47,4 +51,4 @@ def remake() -> None:
     """Remake every struct type for Taichi's current default float, in place, so that the
     modules' names and the structs nested in others stay the same objects."""
     for made, members in _made:
-        StructType.__init__(made, **{name: _member(spec) for name, spec in members.items()})
+        StructType.__init__(made, **_cooked(members))
