@@ -264,6 +264,20 @@ def test_an_edit_of_the_positions_drops_a_kept_list(monkeypatch):
     assert np.abs(acc - walked_acc).max() <= 1e-9 * np.abs(walked_acc).max()
 
 
+def moved_after_its_list(seed):
+    """A short surge with a skin of 1 dx, one step in, each particle then moved by up to 0.45
+    of the skin in a random direction from the host, without refresh: the list and its bins
+    stay those of the step. The Simulation and the moved positions."""
+    case = ts.apply_overrides(surge_case(dx=0.04, t_end=0.1, preset="consistent"),
+                              settings={"numerics.neighbour_skin": 1.0})
+    sim = ts.Simulation(case)
+    sim.step()
+    x = sim.solver.fluid.x.to_numpy()
+    rng = np.random.default_rng(seed)
+    angle, reach = rng.uniform(0, 2 * np.pi, len(x)), 0.45 * sim.solver.skin * np.sqrt(rng.uniform(0, 1, len(x)))
+    x = x + reach[:, None] * np.column_stack([np.cos(angle), np.sin(angle)])
+    sim.solver.fluid.x.from_numpy(x)
+    return sim, x
 
 
 def test_walks_of_a_kept_lists_bins_find_every_pair():
@@ -274,21 +288,13 @@ def test_walks_of_a_kept_lists_bins_find_every_pair():
     neighbour within 2h: its sum_j m_j W_ij is the brute-force sum, to round-off, for every
     particle whose support holds no wall. With cells of 2h / 2 instead of (2h + skin) / 2 it
     misses pairs near r = 2h."""
-    case = ts.apply_overrides(surge_case(dx=0.04, t_end=0.1, preset="consistent"),
-                              settings={"numerics.neighbour_skin": 1.0})
-    sim = ts.Simulation(case)
-    sim.step()
-    fl, skin, h = sim.solver.fluid, sim.solver.skin, sim.solver.h
-    x = fl.x.to_numpy()
-    rng = np.random.default_rng(5)
-    angle, reach = rng.uniform(0, 2 * np.pi, len(x)), 0.45 * skin * np.sqrt(rng.uniform(0, 1, len(x)))
-    x = x + reach[:, None] * np.column_stack([np.cos(angle), np.sin(angle)])
-    fl.x.from_numpy(x)   # no refresh: the bins stay those of the list
+    sim, x = moved_after_its_list(5)
+    fl, h = sim.solver.fluid, sim.solver.h
     sim.diagnostics.density_consistency()
     walked = sim.diagnostics.mass_sum.to_numpy()
     r = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=2)
     brute = (fl.mass.to_numpy()[None, :] * sim.solver.kernel.value_np(r)).sum(axis=1)
-    length = case.tank.length
+    length = sim.case.tank.length
     inner = (x[:, 0] > 2 * h + 0.1) & (x[:, 0] < length - 2 * h - 0.1) & (x[:, 1] > 2 * h + 0.1)
     assert inner.sum() > 100
     assert np.abs(walked - brute)[inner].max() <= 1e-12 * brute.max()
@@ -299,15 +305,8 @@ def test_a_kept_list_holds_every_pair_its_particles_move_into():
     over the kept list give the rates of a list made anew (refresh), to round-off; a list of
     the pairs within 2h alone would miss those that came into reach."""
     import math
-    case = ts.apply_overrides(surge_case(dx=0.04, t_end=0.1, preset="consistent"),
-                              settings={"numerics.neighbour_skin": 1.0})
-    sim = ts.Simulation(case)
-    sim.step()
-    fl, skin = sim.solver.fluid, sim.solver.skin
-    x = fl.x.to_numpy()
-    rng = np.random.default_rng(7)
-    angle, reach = rng.uniform(0, 2 * np.pi, len(x)), 0.45 * skin * np.sqrt(rng.uniform(0, 1, len(x)))
-    fl.x.from_numpy(x + reach[:, None] * np.column_stack([np.cos(angle), np.sin(angle)]))
+    sim, _ = moved_after_its_list(7)
+    fl = sim.solver.fluid
 
     def rates():
         order = np.argsort(fl.pid.to_numpy())
