@@ -1,6 +1,9 @@
-"""Every accuracy metric of this session's runs against the fourteenth session's, side by side:
-python compare_accuracy.py (from docs/bench)."""
+"""Every accuracy metric of one session's runs against an earlier one's, side by side:
+python speed_2026-12-22_s15/compare_accuracy.py [BEFORE AFTER] (from docs/bench; BEFORE and AFTER
+are the folders whose accuracy/accuracy.csv to compare, by default this session's against the
+fourteenth's)."""
 import csv
+import sys
 
 METRICS = ["steps", "error", "period_error", "nu_num", "consistency_p99", "centre_drift_net_dx", "noise",
            "P1_amplitude_error", "P2_amplitude_error", "P1_mean_error", "P2_mean_error", "P1_residual",
@@ -11,8 +14,9 @@ def load(path):
     return {(r["problem"], r["n_depth"]): r for r in csv.DictReader(open(path))}
 
 
-before = load("speed_2026-12-22_s14/accuracy/accuracy.csv")
-after = load("speed_2026-12-22_s15/accuracy/accuracy.csv")
+earlier, later = sys.argv[1:3] if len(sys.argv) > 2 else ("speed_2026-12-22_s14", "speed_2026-12-22_s15")
+before = load(f"{earlier}/accuracy/accuracy.csv")
+after = load(f"{later}/accuracy/accuracy.csv")
 worst = 0.0
 for key, b in after.items():
     a = before[key]
