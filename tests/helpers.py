@@ -25,3 +25,13 @@ def surge_case(dx=0.04, t_end=0.6, preset="improved"):
                 probes=[Probe("gauge", "wave_gauge", 0.05), Probe("wall", "pressure", 0.0, 0.3)],
                 numerics=Numerics(dx=dx, t_end=t_end, snapshot_interval=0.0))
     return apply_overrides(case, preset=preset)
+
+
+def baffle_case(dx=0.04, t_end=0.5, x=0.865, thickness=0.0, moving=False, preset="consistent"):
+    """Shao et al.'s baffle tank (baffle_d30's): 0.6 m of water, a plate 0.30 m high at x."""
+    from taichi_slosh.settings import Baffle
+    case = Case(name="baffle_small", tank=Tank(1.73, 1.15), fluid_blocks=[FluidBlock(height=0.6)],
+                baffles=[Baffle(x=x, height=0.30, thickness=thickness)],
+                motion=Motion(surge=Harmonic(0.032, 1.5, 1.5707963267948966)) if moving else Motion(),
+                numerics=Numerics(dx=dx, t_end=t_end, snapshot_interval=0.0))
+    return apply_overrides(case, preset=preset)

@@ -6,8 +6,8 @@ import taichi as ti
 
 import taichi_slosh as ts
 import taichi_slosh.solver.pairs as pairs
-from taichi_slosh.solver.walls import NO_TIP
-from helpers import surge_case
+from taichi_slosh.solver.walls import UNBOUNDED
+from helpers import baffle_case, surge_case
 
 
 def rates_after_a_clump(monkeypatch, capacity_factor, skin=0.0):
@@ -55,8 +55,8 @@ def test_a_baffle_side_is_seen_only_through_the_face_below_its_top():
     sim = ts.Simulation(case)
     w, dx = sim.solver.walls, case.numerics.dx
     plate, top = case.baffles[0].x, case.baffles[0].height
-    x, tip = w.x.to_numpy(), w.tip.to_numpy()
-    left_rows = (tip < NO_TIP) & (x[:, 0] > plate)      # behind the left face
+    x, extent = w.x.to_numpy(), w.extent.to_numpy()
+    left_rows = (extent[:, 1] < UNBOUNDED[1]) & (x[:, 0] > plate)      # behind the left face
     out = np.zeros(w.n, dtype=np.int32)
     for py, hidden in ((top - 2 * dx, 0), (top + 0.5 * dx, 1)):
         px = plate - 0.5 * dx
@@ -67,10 +67,67 @@ def test_a_baffle_side_is_seen_only_through_the_face_below_its_top():
         assert near.sum() >= 3 and (crossing > top).sum() >= hidden
         assert np.array_equal(out[near] == 1, crossing <= top)
     # above the top, the row under it is hidden, though the point is on the face's side
-    under = left_rows & (np.abs(x[:, 0] - (plate + 0.5 * dx)) < 1e-9) & (np.abs(x[:, 1] - (top - 0.5 * dx)) < 0.6 * dx)
+    first = left_rows & (np.abs(x[:, 0] - (plate + 0.5 * dx)) < 1e-9) & (x[:, 1] < top)
+    under = first & (x[:, 1] == x[first, 1].max())
     assert under.sum() == 1 and out[under][0] == 0
     _seen_from(w, plate - 0.5 * dx, top - 2 * dx, out)
     assert out[under][0] == 1
+
+
+@ti.kernel
+def _plate_between(walls: ti.template(), a: ti.types.ndarray(), b: ti.types.ndarray(), out: ti.types.ndarray()):
+    for k in range(a.shape[0]):
+        out[k] = 1 if walls.plate_between(ti.Vector([a[k, 0], a[k, 1]]), ti.Vector([b[k, 0], b[k, 1]])) else 0
+
+
+@pytest.mark.parametrize("thickness", [0.0, 0.08])
+def test_a_fluid_pair_through_a_plate_below_its_top_is_hidden(thickness):
+    """walls.plate_between against the segment's own geometry, both ways round (bit for bit:
+    the antisymmetric momentum takes each pair once), for random pairs around the top."""
+    x, top = 0.52, 0.30
+    sim = ts.Simulation(baffle_case(dx=0.04, x=x, thickness=thickness))
+    rng = np.random.default_rng(5)
+    a = np.column_stack([x + rng.uniform(-0.1, 0.1, 4000), top + rng.uniform(-0.1, 0.1, 4000)])
+    b = a + rng.uniform(-0.1, 0.1, a.shape)
+    ab, ba = np.zeros(len(a), np.int32), np.zeros(len(a), np.int32)
+    _plate_between(sim.solver.walls, a, b, ab)
+    _plate_between(sim.solver.walls, b, a, ba)
+    assert np.array_equal(ab, ba)
+    left, right = x - thickness / 2, x + thickness / 2
+    lo, hi = np.where((a[:, 0] < b[:, 0])[:, None], a, b), np.where((a[:, 0] < b[:, 0])[:, None], b, a)
+    spans = (lo[:, 0] < right) & (hi[:, 0] > left)
+    slope = (hi[:, 1] - lo[:, 1]) / np.maximum(hi[:, 0] - lo[:, 0], 1e-300)
+    lowest = np.minimum(lo[:, 1] + slope * (np.maximum(lo[:, 0], left) - lo[:, 0]),
+                        lo[:, 1] + slope * (np.minimum(hi[:, 0], right) - lo[:, 0]))
+    expected = spans & (lowest < top)
+    assert 0.05 < expected.mean() < 0.8
+    assert np.array_equal(ab == 1, expected)
+
+
+def baffle_rates_after_a_surge(monkeypatch, capacity_factor, skin):
+    monkeypatch.setattr(pairs, "LIST_CAPACITY_FACTOR", {kind: capacity_factor for kind in pairs.LIST_CAPACITY_FACTOR})
+    case = ts.apply_overrides(baffle_case(dx=0.04, t_end=0.3, moving=True), settings={"numerics.neighbour_skin": skin})
+    sim = ts.Simulation(case)
+    sim.run()
+    sim.refresh()
+    order = np.argsort(sim.solver.fluid.pid.to_numpy())
+    return sim.solver.fluid.drho.to_numpy()[order], sim.solver.fluid.acc.to_numpy()[order], sim
+
+
+def test_every_pair_path_hides_the_fluid_behind_a_plate(monkeypatch):
+    """A list made each step (the plate tested when listing), a kept list (tested in each
+    pass, the vectorised first pass included) and cell walks (every particle overflowing its
+    list) give the same rates beside a plate, and none pairs a particle with the fluid behind it."""
+    drho, acc, sim = baffle_rates_after_a_surge(monkeypatch, 2.0, 0.0)
+    x = sim.positions()
+    beside = (np.abs(x[:, 0] - 0.865) < 0.04) & (x[:, 1] < 0.30)
+    assert beside.sum() >= 10
+    for capacity_factor, skin in ((2.0, 0.3), (0.01, 0.0)):
+        other_drho, other_acc, _ = baffle_rates_after_a_surge(monkeypatch, capacity_factor, skin)
+        assert np.abs(drho - other_drho).max() <= 1e-9 * np.abs(drho).max()
+        assert np.abs(acc - other_acc).max() <= 1e-9 * np.abs(acc).max()
+    error, _ = sim.diagnostics.density_consistency()
+    assert np.abs(error[beside]).max() < 0.02   # the fluid seeing through the plate summed 23% more
 
 
 @ti.data_oriented

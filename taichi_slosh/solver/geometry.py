@@ -31,14 +31,39 @@ def compressed_height(top, depth, gravity: float, sound_speed: float):
     return (np.log1p(a * top) - np.log1p(a * depth)) / a
 
 
-def column_tops(block, tank, dx: float):
-    """The lattice columns of a fluid block: their x, their spacing, and the surface each fills
-    up to (the still height plus the block's standing-wave perturbation)."""
-    x0, x1 = block.x_min, block_x_max(block, tank)
-    nx, sx = spacing(x1 - x0, dx)
-    xs = x0 + (np.arange(nx) + 0.5) * sx
+def column_tops(block, case: Case):
+    """The lattice columns of a fluid block: their x, their spacings, the surface each fills up
+    to (the still height plus the block's standing-wave perturbation) and the floor it stands
+    on. The block is cut at each baffle that stands in it, and each part between faces is filled
+    by its own columns, so that the columns beside a plate stand half their spacing from it, as
+    beside a wall, wherever the plate stands; over a thick baffle the columns stand on its top.
+    On one lattice over the whole block, a plate at x = 0.52 at dx = 0.02 had its columns 0.004
+    and 0.016 m from it."""
+    x0, x1 = block.x_min, block_x_max(block, case.tank)
+    cuts, floors = [x0], [0.0]
+    for b in sorted(case.baffles, key=lambda b: b.x):
+        left, right = b.x - b.thickness / 2, b.x + b.thickness / 2
+        if x0 < left and right < x1:
+            cuts += [left, right]
+            floors += [b.height, 0.0]
+    cuts.append(x1)
+    xs, sxs, under = [], [], []
+    for a, b, floor in zip(cuts[:-1], cuts[1:], floors):
+        if b - a <= 0.0:
+            continue   # a plate of no thickness
+        nx, sx = spacing(b - a, case.numerics.dx)
+        xs.append(a + (np.arange(nx) + 0.5) * sx)
+        sxs.append(np.full(nx, sx))
+        under.append(np.full(nx, floor))
+    xs, sxs, under = np.concatenate(xs), np.concatenate(sxs), np.concatenate(under)
     tops = block.height + block.wave_amplitude * np.cos(block.wave_mode * np.pi * (xs - x0) / (x1 - x0))
-    return xs, sx, tops
+    return xs, sxs, tops, under
+
+
+def fluid_columns(case: Case):
+    """Every block's columns: their x, spacings, surfaces and floors (column_tops)."""
+    parts = [column_tops(b, case) for b in case.fluid_blocks]
+    return tuple(np.concatenate(c) for c in zip(*parts))
 
 
 def column_rows(top: float, dx: float, gravity: float, sound_speed: float | None):
@@ -64,23 +89,19 @@ def place_fluid(case: Case, sound_speed: float | None = None) -> FluidLayout:
     dx = case.numerics.dx
     rho0 = case.fluid.density
     pos, mass, surf = [], [], []
-    for b in case.fluid_blocks:
-        xs, sx, tops = column_tops(b, case.tank, dx)
-        for x, top in zip(xs, tops):
-            ys, sy, depth = column_rows(top, dx, case.fluid.gravity, sound_speed)
-            pos.append(np.column_stack([np.full(len(ys), x), ys]))
-            surf.append(depth)
-            mass.append(np.full(len(ys), rho0 * sx * sy))
+    for x, sx, top, floor in zip(*fluid_columns(case)):
+        if top <= floor:
+            continue   # a baffle's top above the fill
+        ys, sy, depth = column_rows(top - floor, dx, case.fluid.gravity, sound_speed)
+        pos.append(np.column_stack([np.full(len(ys), x), floor + ys]))
+        surf.append(depth)
+        mass.append(np.full(len(ys), rho0 * sx * sy))
     pos, mass, surf = np.concatenate(pos), np.concatenate(mass), np.concatenate(surf)
-    keep = np.ones(len(pos), bool)
-    for b in case.baffles:  # no fluid inside a baffle or on its plate
-        keep &= ~((np.abs(pos[:, 0] - b.x) < b.thickness / 2 + dx / 2) & (pos[:, 1] < b.height + dx / 2))
-    pos = pos[keep]
     if case.numerics.position_jitter > 0:
         # at most dx / 4 off a lattice whose particles sit dx / 2 from every wall: all stay inside
         rng = np.random.default_rng(case.numerics.jitter_seed)
         pos = pos + rng.uniform(-1.0, 1.0, pos.shape) * case.numerics.position_jitter * dx
-    return FluidLayout(pos, mass[keep], surf[keep])
+    return FluidLayout(pos, mass, surf)
 
 
 def cfl_sound_speed(case: Case) -> float:

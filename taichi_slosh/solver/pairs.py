@@ -82,6 +82,7 @@ class Neighbours:
         self.walls = walls
         self.wall_grid = wall_grid
         self.support2 = support * support
+        self.screened = len(walls.plates) > 0   # a baffle hides the fluid behind it (walls.plate_between)
         # with a skin the list is kept over steps (module docstring): it holds the pairs within
         # 2h + skin, every pass tests each pair's distance and the wall's side, and a checkpoint
         # keeps it (and the bins it was made with)
@@ -140,8 +141,11 @@ class Neighbours:
                     break
                 r2 = (x - points[j]).norm_sqr()
                 pair = ti.select(r2 < self.reach2, ti.select(r2 > 0.0, 1, 0), 0)
-                if ti.static(virtual and not self.keeps):   # a kept list's passes test the side
-                    pair = ti.select(self.walls.faces(j, x), pair, 0)
+                if ti.static(not self.keeps):   # a kept list's passes test the side and the sight
+                    if ti.static(virtual):
+                        pair = ti.select(self.walls.faces(j, x), pair, 0)
+                    elif ti.static(self.screened):
+                        pair = ti.select(self.walls.plate_between(x, points[j]), 0, pair)
                 self.neighbour[i, ti.min(count, self.capacity)] = j
                 if ti.static(not virtual):
                     lower = ti.select(j == i, count, lower)
@@ -232,6 +236,9 @@ class Neighbours:
                     if ti.static(virtual):
                         if visit:
                             visit = self.walls.faces(j, x)
+                    elif ti.static(self.screened):
+                        if visit:
+                            visit = not self.walls.plate_between(x, points[j])
                 if visit:
                     # dW/dr / r: computed by the recording pass and a walk (with the Wendland kernel, by
                     # every pass), listed for the passes after it (with the cubic spline)
@@ -267,6 +274,8 @@ class Neighbours:
             j = self.neighbour[i, k]
             x_ij = x - self.fluid.x[j]
             r2 = x_ij.norm_sqr()
+            if ti.static(self.keeps and self.screened):   # a pair behind a baffle adds zeros too
+                r2 = ti.select(self.walls.plate_between(x, self.fluid.x[j]), 4.0 * self.support2, r2)
             factor, softened = self.kernel.gradient_factor_and_softened(r2)
             self._hand(i, j, x_ij, r2, factor, softened, task, state, False)
 
@@ -293,7 +302,14 @@ class Neighbours:
 
     @ti.func
     def each_fluid(self, i, x, task: ti.template(), state: ti.template()):
-        self._walk(self.fluid_grid, self.fluid.x, i, x, task, state, False, False)
+        """The fluid within the support of point x that no baffle hides from it."""
+        self._walk(self.fluid_grid, self.fluid.x, i, x, task, state, False, True)
+
+    @ti.func
+    def each_fluid_around(self, b, x, task: ti.template(), state: ti.template()):
+        """All the fluid within the support of virtual particle b at x, on both sides of its
+        baffle: b's rows lie behind its face, and its task keeps the fluid in front of it."""
+        self._walk(self.fluid_grid, self.fluid.x, b, x, task, state, False, False)
 
     @ti.func
     def each_virtual(self, i, x, task: ti.template(), state: ti.template(), facing: ti.template()):
@@ -303,6 +319,8 @@ class Neighbours:
     @ti.func
     def _walk(self, grid: ti.template(), points: ti.template(), i, x, task: ti.template(),
               state: ti.template(), virtual: ti.template(), facing: ti.template()):
+        """facing: for a virtual particle, only from the side of its face; for fluid, only in
+        sight (walls.plate_between)."""
         cell = grid.cell_coords(x)
         for column in range(grid.columns):
             begin, end = grid.column_range(cell, column)
@@ -314,6 +332,8 @@ class Neighbours:
                     visit = True
                     if ti.static(virtual and facing):
                         visit = self.walls.faces(j, x)
+                    if ti.static(not virtual and facing and self.screened):
+                        visit = not self.walls.plate_between(x, points[j])
                     if visit:
                         factor, softened = 0.0, 0.0
                         if ti.static(hasattr(task, "fluid_gradient")):

@@ -113,7 +113,6 @@ class Solver:
         self.sound_speed = sound_speed
         self.rho0 = case.fluid.density
         self.tank = (case.tank.length, case.tank.height)
-        self.baffle_spans = [(b.x - b.thickness / 2, b.x + b.thickness / 2, b.height) for b in case.baffles]
         self.status = ti.field(float, status.SLOTS)
         self.reported = ti.field(float, status.SLOTS)   # the status of the launch's last step
         self.clock = ti.field(ti.f64, CLOCK_SLOTS)
@@ -402,8 +401,8 @@ class Solver:
         if not (-e <= new[0] <= L + e and -e <= new[1] <= H + e):
             self.flag(status.LEFT_TANK, i)
         if ti.static(self.terms.baffles):
-            for k in ti.static(range(len(self.baffle_spans))):
-                left, right, top = ti.static(self.baffle_spans[k])
+            for k in ti.static(range(len(self.walls.plates))):
+                left, right, top = ti.static(self.walls.plates[k])
                 if new[1] < top:
                     inside = left < new[0] < right
                     swapped = (old[0] <= left and new[0] >= right) or (old[0] >= right and new[0] <= left)

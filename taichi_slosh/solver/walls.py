@@ -20,15 +20,15 @@ from dataclasses import dataclass, fields as dc_fields
 import numpy as np
 import taichi as ti
 
-from ..settings import Case, block_x_max, wall_rows
+from ..settings import Case, wall_rows
 from . import terms as physics
 from .frame import rotating_frame_acceleration
-from .geometry import bulk_viscosity, column_rows, column_tops, compressed_height, spacing
+from .geometry import bulk_viscosity, column_rows, compressed_height, fluid_columns, spacing
 from .kernel import DIM
 from .structs import matrix, struct, vector
 
 REPULSIVE, GHOST = 0, 1
-NO_TIP = 1e30
+UNBOUNDED = (-1e30, 1e30)   # a face without ends (the tank's walls)
 
 
 # ------------------------------------------------------------------------------ layout
@@ -40,7 +40,8 @@ class WallLayout:
     reach: np.ndarray      # (M,) how far behind the face a fluid particle still sees it
     kind: np.ndarray       # (M,) REPULSIVE or GHOST
     mass: np.ndarray       # (M,)
-    tip: np.ndarray        # (M,) a baffle side's top: seen only through the face below it (NO_TIP: none)
+    extent: np.ndarray     # (M, 2) a baffle face's ends, along it (y for a side, x for a top): seen only
+                           # through the face between them (faces); UNBOUNDED for the tank's walls
 
     def subset(self, keep: np.ndarray) -> "WallLayout":
         return WallLayout(*(getattr(self, f.name)[keep] for f in dc_fields(WallLayout)))
@@ -53,7 +54,7 @@ class _Rows:
         self.rows = wall_rows(case.h_factor)
         self.parts = []
 
-    def face(self, start, direction, length, normal, reach, tip=NO_TIP, stations=None):
+    def face(self, start, direction, length, normal, reach, extent=UNBOUNDED, stations=None):
         """Rows behind a straight face from `start` along `direction`, normal into the fluid:
         evenly spaced, or at `stations` = (distances along the face, the width each stands for)."""
         if stations is None:
@@ -64,7 +65,7 @@ class _Rows:
         for k in range(self.rows):
             depth = (k + 0.5) * self.dx
             p = start + along[:, None] * direction - depth * normal
-            self.add(p, normal, depth, reach, REPULSIVE if k == 0 else GHOST, width * self.dx, tip)
+            self.add(p, normal, depth, reach, REPULSIVE if k == 0 else GHOST, width * self.dx, extent)
 
     def corner(self, point, nx, ny, reach):
         """The square block of virtual particles beyond a convex tank corner."""
@@ -77,37 +78,38 @@ class _Rows:
                 kind = REPULSIVE if a == 0 and b == 0 else GHOST
                 self.add(point[None, :] + offset, normal, depth, reach, kind, self.dx**2)
 
-    def add(self, p, normal, depth, reach, kind, area, tip=NO_TIP):
+    def add(self, p, normal, depth, reach, kind, area, extent=UNBOUNDED):
         p = np.atleast_2d(p)
         m = len(p)
         self.parts.append((p, np.tile(normal, (m, 1)), np.full(m, depth), np.full(m, reach),
                            np.full(m, kind, dtype=np.int32), np.broadcast_to(self.rho0 * np.asarray(area), (m,)),
-                           np.full(m, tip)))
+                           np.tile(np.asarray(extent, float), (m, 1))))
 
     def layout(self) -> WallLayout:
         return WallLayout(*(np.concatenate(c) for c in zip(*self.parts)))
 
 
-def side_wall_stations(case: Case, wall_x: float, sound_speed: float | None):
-    """Heights for a side wall's rows: level with the fluid column beside it, compressed as that
-    column is, up to its surface, then evenly spaced to the lid; evenly over the height where no
-    fill touches the wall. Rows laid out on the tank's height stood out of step with the fluid's
-    (0.0308 m against 0.03 m at n = 10), and the still tank slid along the walls for its first
-    four seconds (docs/benchmarks.md, "Thirteenth round"). None: evenly spaced."""
-    dx, H = case.numerics.dx, case.tank.height
-    for b in case.fluid_blocks:
-        xs, _, tops = column_tops(b, case.tank, dx)
-        beside = np.abs(np.array([b.x_min, block_x_max(b, case.tank)]) - wall_x) < 1e-9 * case.tank.length
-        if not beside.any():
-            continue
-        top = float(tops[0] if beside[0] else tops[-1])
-        low, widths, _ = column_rows(top, dx, case.fluid.gravity, sound_speed)
-        surface = top if sound_speed is None else float(compressed_height(top, 0.0, case.fluid.gravity, sound_speed))
-        n = int(round((H - surface) / dx))   # none in a sliver under the lid (a tank filled to it)
-        s = (H - surface) / max(n, 1)
-        high = surface + (np.arange(n) + 0.5) * s
-        return np.concatenate([low, high]), np.concatenate([np.full(len(low), widths), np.full(n, s)])
-    return None
+def face_stations(case: Case, face_x: float, side: int, limit: float, sound_speed: float | None):
+    """Heights for the rows of a vertical face at face_x whose fluid lies on `side` (+1: at
+    larger x), up to `limit`: level with the fluid column beside it, compressed as that column
+    is, up to its surface, then evenly spaced. Rows laid out on the tank's height stood out of
+    step with the fluid's (0.0308 m against 0.03 m at n = 10), and the still tank slid along the
+    walls for its first four seconds (docs/benchmarks.md, "Thirteenth round"). None where no
+    column stands within its spacing of the face: evenly spaced."""
+    dx, g = case.numerics.dx, case.fluid.gravity
+    xs, sxs, tops, _ = fluid_columns(case)
+    gap = (xs - face_x) * side
+    beside = (gap > 0.0) & (gap < sxs)
+    if not beside.any():
+        return None
+    top = float(tops[np.argmin(np.where(beside, gap, np.inf))])
+    low, widths, _ = column_rows(top, dx, g, sound_speed)
+    surface = top if sound_speed is None else float(compressed_height(top, 0.0, g, sound_speed))
+    low = low[low < limit]
+    n = max(int(round((limit - surface) / dx)), 0)   # none in a sliver under the lid (a tank filled to it)
+    s = (limit - surface) / max(n, 1)
+    high = surface + (np.arange(n) + 0.5) * s
+    return np.concatenate([low, high]), np.concatenate([np.full(len(low), widths), np.full(n, s)])
 
 
 def place_walls(case: Case, sound_speed: float | None = None) -> WallLayout:
@@ -119,22 +121,27 @@ def place_walls(case: Case, sound_speed: float | None = None) -> WallLayout:
     tank_reach = rows.dx  # fluid never lies behind a tank wall; keep repelling a particle that got there
     rows.face((0, 0), (1, 0), L, (0, 1), tank_reach)     # bottom
     rows.face((0, H), (1, 0), L, (0, -1), tank_reach)    # lid
-    rows.face((0, 0), (0, 1), H, (1, 0), tank_reach, stations=side_wall_stations(case, 0.0, sound_speed))  # left
-    rows.face((L, 0), (0, 1), H, (-1, 0), tank_reach, stations=side_wall_stations(case, L, sound_speed))   # right
+    rows.face((0, 0), (0, 1), H, (1, 0), tank_reach, stations=face_stations(case, 0.0, 1, H, sound_speed))  # left
+    rows.face((L, 0), (0, 1), H, (-1, 0), tank_reach, stations=face_stations(case, L, -1, H, sound_speed))   # right
     for point, nx, ny in (((0, 0), (1, 0), (0, 1)), ((L, 0), (-1, 0), (0, 1)),
                           ((0, H), (1, 0), (0, -1)), ((L, H), (-1, 0), (0, -1))):
         rows.corner(point, nx, ny, tank_reach)
     for b in case.baffles:
         left, right = b.x - b.thickness / 2, b.x + b.thickness / 2
-        rows.face((left, 0), (0, 1), b.height, (-1, 0), 0.0, tip=b.height)
-        rows.face((right, 0), (0, 1), b.height, (1, 0), 0.0, tip=b.height)
-        if b.thickness >= rows.dx:
-            rows.face((left, b.height), (1, 0), b.thickness, (0, 1), 0.0)
-        else:  # a thin plate's tip: one column under the top edge
-            for k in range(rows.rows):
-                depth = (k + 0.5) * rows.dx
-                rows.add((b.x, b.height - depth), np.array([0.0, 1.0]), depth, 0.0,
-                         REPULSIVE if k == 0 else GHOST, rows.dx**2)
+        # each side's rows go on 2h above the top (not past the lid): seen only through the face
+        # below the top (faces), they fill the plate's shadow there, where the fluid behind it
+        # is hidden (plate_between); rows that ended at the top left the fluid just under it 5%
+        # short of mass (baffle_d30 at rest). Level with the column beside each side.
+        limit = min(b.height + 2.0 * case.h_factor * rows.dx, H)
+        for x_face, side in ((left, -1), (right, 1)):
+            stations = face_stations(case, x_face, side, limit, sound_speed)
+            rows.face((x_face, 0), (0, 1), limit, (side, 0), 0.0, extent=(UNBOUNDED[0], b.height), stations=stations)
+        # the top's rows stand for the plate's own width (a plate thinner than dx: one column
+        # of that width). A plate of no thickness has none: above its top the fluid beside it
+        # sees both sides, a spacing apart, and the column under the edge it had added 12% of
+        # mass there (baffle_d30 at rest)
+        if b.thickness > 0.0:
+            rows.face((left, b.height), (1, 0), b.thickness, (0, 1), 0.0, extent=(left, right))
     layout = rows.layout()
     if case.features.boundary == "repulsive":
         layout = layout.subset(layout.kind == REPULSIVE)
@@ -182,10 +189,12 @@ class CoupledWalls:
         for field, values in ((self.x, layout.position), (self.normal, layout.normal), (self.depth, layout.depth),
                               (self.reach, layout.reach), (self.kind, layout.kind), (self.mass, layout.mass)):
             loader.put(field, values[order])
-        self.has_tips = bool((layout.tip < NO_TIP).any())
-        if self.has_tips:
-            self.tip = ti.field(float, m)
-            loader.put(self.tip, layout.tip[order])
+        # each baffle as (left face, right face, top): fluid pairs across one are not pairs
+        self.plates = tuple((b.x - b.thickness / 2, b.x + b.thickness / 2, b.height) for b in case.baffles)
+        self.has_ends = bool((layout.extent[:, 1] < UNBOUNDED[1]).any())
+        if self.has_ends:
+            self.extent = ti.Vector.field(2, float, m)
+            loader.put(self.extent, layout.extent[order])
         loader.fill(self.rho, self.rho0)
         # before the momentum pass a ghost carries the fluid's bulk-viscous pressure too, as
         # it carries its pressure (zero normal gradient); without it the wall row met the
@@ -196,17 +205,46 @@ class CoupledWalls:
     @ti.func
     def faces(self, b, x):
         """True when point x lies on the fluid side of virtual particle b's face and, behind a
-        baffle's side, sees b through that face: the line from x to b crosses the face's plane
-        below the baffle's top. Without the second test a particle passing over the top saw the
-        whole of one side's rows and then at once the other's, and the densities there left
-        the spacing (baffle_d30: consistency p99 26%)."""
+        baffle's face, sees b through that face: the line from x to b crosses the face's plane
+        between the face's ends. Without it a particle passing over a plate's top saw the whole
+        of one side's rows and then at once the other's, and the densities there left the
+        spacing (baffle_d30: consistency p99 26%); beside a thick baffle's top corner, the top's
+        rows and the side's stood in the same place (+6% of mass)."""
         above = (x - self.x[b]).dot(self.normal[b])
         seen = above > self.depth[b] - self.reach[b] - self.face_tolerance
-        if ti.static(self.has_tips):
-            if seen and self.tip[b] < NO_TIP:
-                crossing = self.x[b][1] + self.depth[b] / ti.max(above, self.face_tolerance) * (x[1] - self.x[b][1])
-                seen = crossing <= self.tip[b] + self.face_tolerance
+        if ti.static(self.has_ends):
+            low, high = self.extent[b][0], self.extent[b][1]
+            if seen and high < UNBOUNDED[1]:
+                crossing = self.x[b] + self.depth[b] / ti.max(above, self.face_tolerance) * (x - self.x[b])
+                along = crossing[0]
+                if ti.abs(self.normal[b][0]) > 0.5:   # a side: its ends are heights
+                    along = crossing[1]
+                seen = low - self.face_tolerance <= along <= high + self.face_tolerance
         return seen
+
+    @ti.func
+    def plate_between(self, a, b):
+        """True when the segment between fluid points a and b passes through a baffle below its
+        top. Such a pair is no pair: each side of a plate sees the other's fluid only past the
+        top, and its own face's rows in its place. A thin plate's side saw both, so the fluid
+        beside it summed 23% too much mass (baffle_d30 at rest). Bit-symmetric in a and b."""
+        hidden = False
+        if ti.static(len(self.plates) > 0):
+            p, q = a, b
+            if b[0] < a[0]:
+                p, q = b, a
+            for k in ti.static(range(len(self.plates))):
+                left, right, top = ti.static(self.plates[k])
+                if p[0] < right and q[0] > left:
+                    lowest = ti.min(p[1], q[1])   # a vertical segment over a thick baffle
+                    run = q[0] - p[0]
+                    if run > 0.0:   # the segment's lowest point over the baffle's width
+                        slope = (q[1] - p[1]) / run
+                        lowest = ti.min(p[1] + slope * (ti.max(p[0], left) - p[0]),
+                                        p[1] + slope * (ti.min(q[0], right) - p[0]))
+                    if lowest < top:
+                        hidden = True
+        return hidden
 
     @ti.func
     def volume(self, b):
@@ -247,7 +285,7 @@ class CoupledWalls:
         if ti.static(self.terms.rotation):
             sums.body_force = rotating_frame_acceleration(xb, ti.Vector.zero(float, DIM),
                                                           ti.Vector(self.centre), frame)
-        pairs.each_fluid(b, xb, task, sums)
+        pairs.each_fluid_around(b, xb, task, sums)
         if ghost:
             pairs.each_virtual(b, xb, task, sums, False)
         else:
