@@ -159,3 +159,18 @@ def test_the_default_holds_the_bottom_rows_of_a_fine_still_tank():
         in_row = np.abs(start[:, 1] - (row + 0.5) * dx) < 0.25 * dx
         assert in_row.sum() > 70
         assert np.sqrt(np.mean(v[in_row, 0] ** 2)) < 3e-4, row
+
+
+def test_the_wave_gauge_reads_the_still_level_on_still_water():
+    """At 10 particles across the depth, the default's gauge on still water reads within 0.02 dx
+    of zero over 1-1.5 s, at mid-tank and at a quarter (the accuracy issue measured -7 mm, 0.12 dx,
+    on an earlier revision; it reads -0.003 dx now, and -0.006 dx at n = 20 and 40)."""
+    from taichi_slosh.settings import Probe
+    case = hydrostatic_case(preset="consistent", dx=H / 10, t_end=1.5)
+    case.probes += [Probe("middle", "wave_gauge", 0.3), Probe("quarter", "wave_gauge", 0.15)]
+    sim = ts.Simulation(case)
+    sim.run()
+    for name in ("middle", "quarter"):
+        t, eta = sim.probe(name)
+        assert abs(np.mean(eta[t >= 1.0])) < 0.02 * case.numerics.dx
+        assert np.abs(eta).max() < 0.05 * case.numerics.dx
