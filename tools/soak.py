@@ -78,7 +78,7 @@ def page(soaks: list[Soak], args, smoke: bool) -> str:
              f"{' --preset ' + args.preset if args.preset != DEFAULT_PRESET else ''}"
              f"{''.join(' --set ' + a for a in args.set)}"
              f"{' --cases ' + ' '.join(args.cases) if args.cases != default_cases(args) else ''}`",
-             f"- commit {git_commit()}, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
+             f"- commit {getattr(args, 'commit', None) or git_commit()}, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
              f"{platform.machine()} with {os.cpu_count()} CPU cores, preset `{args.preset}`, "
              "each case at the dx of its case file", ""]
     if smoke:
@@ -132,6 +132,9 @@ def main(argv=None) -> int:
         p.error("--set: expected KEY=VALUE")
     settings = {k.strip(): parse_value(v) for k, v in (a.split("=", 1) for a in args.set)}
     smoke = not args.registry and args.t_end is not None and any(args.t_end < SOAK_CASES[c] for c in args.cases)
+    # before the first page: the page itself is tracked, and writing it made every later case's
+    # page read 'with uncommitted changes'
+    args.commit = git_commit()
     soaks = []
     for name in args.cases:
         t_end = args.t_end or (None if args.registry else SOAK_CASES[name])
