@@ -35,7 +35,7 @@ x = 0.0
 y = 0.02
 [numerics]
 dx = 0.01
-t_end = 0.12
+t_end = 0.3             # long enough that a fast machine is still running when it is killed
 probe_interval = 0.005
 snapshot_interval = 0.03
 """
@@ -53,7 +53,7 @@ def probes(path):
 def test_a_killed_run_is_read_live_and_resumed_bit_for_bit(tmp_path, capsys):
     case = tmp_path / "tank.toml"
     case.write_text(CASE)
-    t = np.arange(0.0, 0.3, 0.01)
+    t = np.arange(0.0, 0.6, 0.01)
     record = np.column_stack([t, 0.01 * np.sin(2 * np.pi * t / 0.6)])
     np.savetxt(tmp_path / "surge.csv", record, delimiter=",", header="t,surge", comments="", fmt="%.12g")
     # one uninterrupted run
@@ -97,7 +97,7 @@ def test_a_killed_run_is_read_live_and_resumed_bit_for_bit(tmp_path, capsys):
         for key in ("t", "position", "velocity", "pressure", "density"):
             assert np.array_equal(a["snapshots"][key][()], b["snapshots"][key][()])
         snapshots = len(a["snapshots/t"])
-    assert snapshots == 5
+    assert snapshots == 11   # 0, 0.03, ..., 0.3
     vtk = pytest.importorskip("vtk")
     reader = vtk.vtkHDFReader()
     reader.SetFileName(str(out / "particles.vtkhdf"))

@@ -126,7 +126,9 @@ def test_every_pair_path_hides_the_fluid_behind_a_plate(monkeypatch):
         other_drho, other_acc, _ = baffle_rates_after_a_surge(monkeypatch, capacity_factor, skin)
         assert np.abs(drho - other_drho).max() <= 1e-9 * np.abs(drho).max()
         assert np.abs(acc - other_acc).max() <= 1e-9 * np.abs(acc).max()
-    error, _ = sim.diagnostics.density_consistency()
+    error, _ = sim.diagnostics.density_consistency()   # in slot order
+    slots = sim.solver.fluid.x.to_numpy()
+    beside = (np.abs(slots[:, 0] - 0.865) < 0.04) & (slots[:, 1] < 0.30)
     assert np.abs(error[beside]).max() < 0.02   # the fluid seeing through the plate summed 23% more
 
 
