@@ -208,6 +208,10 @@ class Features:
     bulk_viscosity: float = 1.5        # beta: the momentum sees p + zeta drho/dt, zeta = beta h c, a bulk viscosity that
                                        # damps compression only: the fill's acoustic modes, which the artificial c of
                                        # Eq. (9) puts on the wall pressures; gravity waves are nearly divergence-free; 0: off
+    edge_summation: float = 0.0        # the fraction of the way, each step, that the density within 2h of a baffle's
+                                       # top edge moves to its sum, sum_j m_j W_ij (solver/corrections.py); 0: off, in
+                                       # every preset (0.1 keeps the edge's densities with its particles, but spikes
+                                       # the free surface's pressures above it: benchmarks.md, "Sixteenth round")
 
     def changes(self) -> dict[str, Any]:
         """The switches set away from the preset's own values."""
@@ -225,10 +229,10 @@ class Features:
 # defaults are the default preset's and a switch left out would follow every change to it
 SCHEME_SWITCHES = ("kernel", "boundary", "continuity_walls", "density_correction_interval", "kgc", "reverse_kgc",
                    "turbulence", "density_diffusion", "density_diffusion_form", "artificial_viscosity",
-                   "hyperviscosity", "wall_dissipation", "bulk_viscosity")
+                   "hyperviscosity", "wall_dissipation", "bulk_viscosity", "edge_summation")
 _PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", reverse_kgc=False,
                     density_diffusion_form="hydrostatic", wall_dissipation="full", bulk_viscosity=0.0,
-                    hyperviscosity=0.0)
+                    hyperviscosity=0.0, edge_summation=0.0)
 PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
     # a continuity that is the rate of sum_j m_j W_ij (walls at rest), the renormalised
@@ -243,14 +247,14 @@ PRESETS: dict[str, dict[str, Any]] = {
     "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                        density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
-                       wall_dissipation="slip", bulk_viscosity=1.5),
+                       wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.0),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
     "low_dissipation": dict(kernel="cubic_spline", boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                             kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
-                            wall_dissipation="full", bulk_viscosity=0.0),
+                            wall_dissipation="full", bulk_viscosity=0.0, edge_summation=0.0),
     # the paper's baseline: simple repulsive boundary, no corrections, no turbulence
     "traditional": dict(_PAPER_WALLS, boundary="repulsive", density_correction_interval=0, kgc=False,
                         turbulence=False, density_diffusion=0.0, artificial_viscosity=0.02),
@@ -787,6 +791,7 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _check(f.wall_dissipation in ("full", "slip", "normal"),
            f"features.wall_dissipation: must be full, slip or normal, got {f.wall_dissipation!r}")
     _fraction_range(f.riemann_limiter, "features.riemann_limiter", 0.0, 10.0)
+    _fraction_range(f.edge_summation, "features.edge_summation", 0.0, 1.0)
     _fraction_range(f.hyperviscosity, "features.hyperviscosity", 0.0, 1.0)
     # 3 held a released column at the CFL step, 6 did not (benchmarks.md, seventh round)
     _fraction_range(f.bulk_viscosity, "features.bulk_viscosity", 0.0, 3.0)

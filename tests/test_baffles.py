@@ -51,3 +51,33 @@ def test_a_still_tank_with_a_plate_stays_nearly_still():
     sim.run()
     speed = np.linalg.norm(sim.velocities(), axis=1)
     assert speed.max() < 0.03
+
+
+def edge_consistency(edge_summation: float, t_end: float):
+    """The consistency errors of the fluid within 4h of the plate's edge after a surge."""
+    case = ts.apply_overrides(baffle_case(dx=0.04, t_end=t_end, moving=True),
+                              settings={"features.edge_summation": edge_summation})
+    sim = ts.Simulation(case)
+    sim.run()
+    error, full = sim.diagnostics.density_consistency()
+    x = sim.solver.fluid.x.to_numpy()
+    near = full & (np.hypot(x[:, 0] - 0.865, x[:, 1] - 0.30) < 4 * sim.solver.h)
+    return np.abs(error[near]), sim.stats()["compiled_terms"], sim
+
+
+def test_the_density_at_a_plates_edge_follows_its_particles():
+    """The flow past a plate's edge swaps pairs at once between the fluid behind the plate and
+    the rows in its place. Drawn to its sum there, the density keeps up with the particles:
+    after 3 s of surge at dx = 0.04, 95% of the fluid within 4h of the edge is within 4% of its
+    spacing's density (2.2% measured), against 8.4% without."""
+    summed, terms, _ = edge_consistency(0.1, 3.0)
+    plain, plain_terms, _ = edge_consistency(0.0, 3.0)
+    assert "edge_summation" in terms and "edge_summation" not in plain_terms
+    assert len(summed) > 50 and len(plain) > 50
+    assert np.percentile(summed, 95) < 0.04
+    assert np.percentile(plain, 95) > 0.05
+
+
+def test_an_edge_summation_outside_its_range_is_refused_by_name():
+    with pytest.raises(ts.CaseError, match=r"features\.edge_summation.*\[0(\.0)?, 1(\.0)?\]"):
+        ts.validate(ts.apply_overrides(baffle_case(), settings={"features.edge_summation": 1.5}))

@@ -191,3 +191,57 @@ class ShepardFilter:
             self.filtered(i, pairs)
         for i in range(fl.n):
             fl.set_density(i, fl.rho_s[i])
+
+
+@ti.data_oriented
+class EdgeSummation(ShepardFilter):
+    """The density drawn to its sum within 2h of a baffle's top edge: each step,
+    rho_i += a (sum_j m_j W_ij / S - rho_i) over fluid and walls, a = features.edge_summation
+    (0.1: the way over about ten steps, 5 h / c), S the kernel's own sum on the start's lattice
+    (kernel.lattice_sum), and only with a full support (sum_j V_j W_ij >= MIN_SUPPORT S; a free
+    surface there keeps the continuity's density). A pair whose line of sight sweeps past the
+    edge swaps at once, at a finite distance, the fluid behind the plate for the rows in its
+    place (walls.plate_between, walls.faces). Its sum jumps, and no continuity follows a jump:
+    without this the particles that passed the edge kept 10-14% of consistency error at every
+    resolution, and with a = 0.1 they keep 2-5%. The whole way each step (a = 1) shook the still
+    tank, 4-5 times faster at 4 s. Off in every preset: at any a from 0.01 to 0.1, particle
+    pressures at the free surface above a baffle spiked to 15-150 kPa, against none above 6.7 kPa
+    without, for a cause not found (docs/benchmarks.md, "Sixteenth round")."""
+    MIN_SUPPORT = 0.95   # the Shepard filter's sums, sum_j m_j W_ij and sum_j V_j W_ij
+
+    def __init__(self, case, fluid, walls, kernel, dx: float):
+        super().__init__(fluid, walls, kernel)
+        self.rate = case.features.edge_summation
+        self.lattice_sum = kernel.lattice_sum(dx)
+        self.reach2 = (2.0 * kernel.h) ** 2
+        # a thin plate's edge; a thick baffle's two top corners
+        edges = []
+        for b in case.baffles:
+            edges += [(b.x, b.height)] if b.thickness == 0 else [(b.x - b.thickness / 2, b.height),
+                                                                   (b.x + b.thickness / 2, b.height)]
+        self.edges = tuple(edges)
+
+    @ti.func
+    def near_edge(self, x):
+        near = False
+        for k in ti.static(range(len(self.edges))):
+            if (x - ti.Vector(self.edges[k])).norm_sqr() < self.reach2:
+                near = True
+        return near
+
+    @ti.func
+    def summed(self, i, pairs: ti.template()):
+        """Particle i's new density into rho_s, where it takes one (`assign` then sets it, once
+        every particle's sum has read the old densities)."""
+        fl = self.fluid_set
+        if self.near_edge(fl.x[i]):
+            s = ShepardSums(mass=0.0, volume=0.0)
+            pairs.each(i, fl.x[i], self, s)
+            fl.rho_s[i] = ti.select(s.volume >= self.MIN_SUPPORT * self.lattice_sum,
+                                    fl.rho[i] + self.rate * (s.mass / self.lattice_sum - fl.rho[i]), fl.rho[i])
+
+    @ti.func
+    def assign(self, i):
+        fl = self.fluid_set
+        if self.near_edge(fl.x[i]):
+            fl.set_density(i, fl.rho_s[i])

@@ -39,6 +39,7 @@ class TermSet:
     motion: bool                 # tank-frame body force of a moving tank
     rotation: bool               # its rotational part
     baffles: bool                # baffle crossing check
+    edge_summation: bool         # the density drawn to its sum at a baffle's top edge
 
     @classmethod
     def for_case(cls, case: Case) -> "TermSet":
@@ -68,6 +69,7 @@ class TermSet:
             motion=case.motion.moving,
             rotation=case.motion.pitch is not None,
             baffles=len(case.baffles) > 0,
+            edge_summation=f.edge_summation > 0 and len(case.baffles) > 0,
         )
 
     @property

@@ -3,6 +3,7 @@ variable, so that the acoustic mode (rho' ~ -div v, v' ~ -grad p) is integrated
 symplectically:
     v += dt/2 a, x += dt v                       drift      (checks: inside tank, baffles; counts cells)
     re-bin and reorder fluid by cell             sort       (a kept pair list: when it is made anew)
+    rho toward sum_j m_j W_ij near an edge       edges      (baffles: corrections.EdgeSummation)
     virtual particle values from the fluid       walls      (Eq. 29-30)
     one walk per particle, which lists its pairs first pass (... where the list is made anew)
       L_i, grad v, Reynolds stresses              (KGC, turbulence, renormalised diffusion only)
@@ -26,7 +27,7 @@ import taichi as ti
 
 from ..settings import Case
 from . import status
-from .corrections import GradientCorrection, GradientSums, ShepardFilter
+from .corrections import EdgeSummation, GradientCorrection, GradientSums, ShepardFilter
 from .frame import DeviceMotion, Frame, make_frame
 from .geometry import FluidLayout
 from .grid import CellGrid
@@ -142,6 +143,7 @@ class Solver:
         self.pairs = Neighbours(self.fluid, self.fluid_grid, self.walls, self.wall_grid, self.kernel, n.dx, self.skin)
         self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.kernel, self.status)
         self.shepard = ShepardFilter(self.fluid, self.walls, self.kernel)
+        self.edge_summation = EdgeSummation(case, self.fluid, self.walls, self.kernel, n.dx) if self.terms.edge_summation else None
         self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, sound_speed)
         self.first_pass = _GradientsAndContinuity(self.corrections, self.rates.continuity)
         self.wall_values = _WallValues(self.walls, self.pairs)
@@ -156,6 +158,8 @@ class Solver:
         n = self.fluid.n
         phases = [Phase(self._drift, n, LIGHT_BLOCK), Phase(self._sort, 1, serial=True),
                   Phase(self._reorder, n, LIGHT_BLOCK)]
+        if self.terms.edge_summation:
+            phases += [Phase(self._edge_sums, n), Phase(self._edge_densities, n, LIGHT_BLOCK)]
         phases += self._wall_values(for_momentum=False)
         phases += [Phase(self._first_pass, n), Phase(self._density_update, n, LIGHT_BLOCK)]
         phases += self._wall_values(for_momentum=True)
@@ -342,6 +346,14 @@ class Solver:
     @ti.func
     def _density_update(self, i, args):
         self.rates.update_density(i, args.dt)
+
+    @ti.func
+    def _edge_sums(self, i, args):
+        self.edge_summation.summed(i, self.pairs)
+
+    @ti.func
+    def _edge_densities(self, i, args):
+        self.edge_summation.assign(i)
 
     @ti.func
     def _shepard_density(self, i, args):
