@@ -134,6 +134,7 @@ class Neighbours:
         reaches i itself: the fluid pairs with j < i (the columns are walked in order of index)."""
         cell = grid.cell_coords(x)
         lower = 0
+        near = self._near_plate(x)
         for column in range(grid.columns):
             begin, end = grid.column_range(cell, column)
             for j in range(begin, end):
@@ -145,7 +146,8 @@ class Neighbours:
                     if ti.static(virtual):
                         pair = ti.select(self.walls.faces(j, x), pair, 0)
                     elif ti.static(self.screened):
-                        pair = ti.select(self.walls.plate_between(x, points[j]), 0, pair)
+                        if near:
+                            pair = ti.select(self.walls.plate_between(x, points[j]), 0, pair)
                 self.neighbour[i, ti.min(count, self.capacity)] = j
                 if ti.static(not virtual):
                     lower = ti.select(j == i, count, lower)
@@ -208,6 +210,7 @@ class Neighbours:
         pass's listed fluid pairs with the Wendland kernel are the exception, as the one loop
         that LLVM vectorises (_listed_first_pass)."""
         cell = grid.cell_coords(x)
+        near = self._near_plate(x)
         columns = 1
         if not listed:
             columns = grid.columns
@@ -237,7 +240,7 @@ class Neighbours:
                         if visit:
                             visit = self.walls.faces(j, x)
                     elif ti.static(self.screened):
-                        if visit:
+                        if visit and near:
                             visit = not self.walls.plate_between(x, points[j])
                 if visit:
                     # dW/dr / r: computed by the recording pass and a walk (with the Wendland kernel, by
@@ -264,18 +267,34 @@ class Neighbours:
                         self._hand(i, j, x_ij, r2, factor, softened, task, state, virtual)
 
     @ti.func
+    def _near_plate(self, x):
+        """Whether a fluid pair of point x could pass through a baffle: x lies within the list's
+        reach of a baffle's width. Elsewhere plate_between is false for every pair, so it is
+        not evaluated (it cost 8% of a step on baffle_d30)."""
+        near = False
+        if ti.static(self.screened):
+            margin = ti.static(math.sqrt(self.reach2))
+            for k in ti.static(range(len(self.walls.plates))):
+                left, right, _ = ti.static(self.walls.plates[k])
+                if left - margin < x[0] < right + margin:
+                    near = True
+        return near
+
+    @ti.func
     def _listed_first_pass(self, i, x, first, last, task: ti.template(), state: ti.template()):
         """The first pass over particle i's listed fluid pairs: with no branch and no store in
         the loop (the task's sums are its state's), LLVM vectorises it four pairs wide, and
         reorders the sums (round-off). A store of each pair's factor kept it scalar. A kept
         list's pairs beyond 2h add exact zeros: every term of this pass carries W or grad W,
         which the Wendland kernel clamps to zero there (kernel.py)."""
+        near = self._near_plate(x)
         for k in range(first, last):
             j = self.neighbour[i, k]
             x_ij = x - self.fluid.x[j]
             r2 = x_ij.norm_sqr()
             if ti.static(self.keeps and self.screened):   # a pair behind a baffle adds zeros too
-                r2 = ti.select(self.walls.plate_between(x, self.fluid.x[j]), 4.0 * self.support2, r2)
+                if near:
+                    r2 = ti.select(self.walls.plate_between(x, self.fluid.x[j]), 4.0 * self.support2, r2)
             factor, softened = self.kernel.gradient_factor_and_softened(r2)
             self._hand(i, j, x_ij, r2, factor, softened, task, state, False)
 
@@ -322,6 +341,7 @@ class Neighbours:
         """facing: for a virtual particle, only from the side of its face; for fluid, only in
         sight (walls.plate_between)."""
         cell = grid.cell_coords(x)
+        near = self._near_plate(x)
         for column in range(grid.columns):
             begin, end = grid.column_range(cell, column)
             for j in range(begin, end):
@@ -333,7 +353,8 @@ class Neighbours:
                     if ti.static(virtual and facing):
                         visit = self.walls.faces(j, x)
                     if ti.static(not virtual and facing and self.screened):
-                        visit = not self.walls.plate_between(x, points[j])
+                        if near:
+                            visit = not self.walls.plate_between(x, points[j])
                     if visit:
                         factor, softened = 0.0, 0.0
                         if ti.static(hasattr(task, "fluid_gradient")):
