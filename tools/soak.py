@@ -78,7 +78,7 @@ def page(soaks: list[Soak], args, smoke: bool) -> str:
              f"{' --preset ' + args.preset if args.preset != DEFAULT_PRESET else ''}"
              f"{''.join(' --set ' + a for a in args.set)}"
              f"{' --cases ' + ' '.join(args.cases) if args.cases != default_cases(args) else ''}`",
-             f"- commit {getattr(args, 'commit', None) or git_commit()}, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
+             f"- commit {args.commit}, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
              f"{platform.machine()} with {os.cpu_count()} CPU cores, preset `{args.preset}`, "
              "each case at the dx of its case file", ""]
     if smoke:

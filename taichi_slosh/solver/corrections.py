@@ -214,12 +214,9 @@ class EdgeSummation(ShepardFilter):
         self.rate = case.features.edge_summation
         self.lattice_sum = kernel.lattice_sum(dx)
         self.reach2 = (2.0 * kernel.h) ** 2
-        # a thin plate's edge; a thick baffle's two top corners
-        edges = []
-        for b in case.baffles:
-            edges += [(b.x, b.height)] if b.thickness == 0 else [(b.x - b.thickness / 2, b.height),
-                                                                   (b.x + b.thickness / 2, b.height)]
-        self.edges = tuple(edges)
+        # a thin plate's edge; a thick baffle's two top corners (walls.plates: left, right, top)
+        self.edges = tuple(corner for left, right, top in walls.plates
+                           for corner in (((left, top), (right, top)) if left < right else ((left, top),)))
 
     @ti.func
     def near_edge(self, x):
