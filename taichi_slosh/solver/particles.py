@@ -108,18 +108,21 @@ class FluidParticles:
         n = len(position)
         self.terms = terms
         self.n = n
-        self.x = ti.Vector.field(DIM, float, n)
-        self.v = ti.Vector.field(DIM, float, n)
-        self.rho = ti.field(float, n)
-        self.mass = ti.field(float, n)
-        self.pid = ti.field(ti.i32, n)
-        self.acc = ti.Vector.field(DIM, float, n)
-        self.drho = ti.field(float, n)
+        self.x = ti.Vector.field(DIM, float)
+        self.v = ti.Vector.field(DIM, float)
+        self.rho = ti.field(float)
+        self.mass = ti.field(float)
         # 1/rho, set with rho (`set_density`: the reorder, the density update, Shepard): the
         # pair terms multiply by it instead of dividing per pair (a division costs what a
         # pair's multiplications do)
-        self.inverse_rho = ti.field(float, n)
-        self.p = ti.field(float, n)   # the pressure the momentum sees, set by the step's density update
+        self.inverse_rho = ti.field(float)
+        self.p = ti.field(float)   # the pressure the momentum sees, set by the step's density update
+        # what every pass reads of a partner j, side by side (one 64-byte line in f64): a
+        # field of its own each put eight streams of gathers through the cache
+        ti.root.dense(ti.i, n).place(self.x, self.v, self.rho, self.inverse_rho, self.p, self.mass)
+        self.pid = ti.field(ti.i32, n)
+        self.acc = ti.Vector.field(DIM, float, n)
+        self.drho = ti.field(float, n)
         # the drift's output, gathered by `reorder` (rho_s is also the Shepard pass's output)
         self.x_s = ti.Vector.field(DIM, float, n)
         self.v_s = ti.Vector.field(DIM, float, n)
@@ -127,15 +130,20 @@ class FluidParticles:
         self.mass_s = ti.field(float, n)
         self.pid_s = ti.field(ti.i32, n)
         # per-particle gradient data, only where a term needs it
+        momentum_partner = []   # what the momentum reads of j besides the above, side by side
         if terms.correction_matrix:
-            self.L = ti.Matrix.field(DIM, DIM, float, n)
+            self.L = ti.Matrix.field(DIM, DIM, float)
+            momentum_partner.append(self.L)
         if terms.kgc:   # where the paper's L_i applies (corrections.bulk)
             self.support_sum = ti.field(float, n)   # sum_j V_j W_ij, fluid and walls: 1 inside
         if terms.density_gradient:
             self.grad_rho = ti.Vector.field(DIM, float, n)
             self.grad_rho_previous = ti.Vector.field(DIM, float, n)   # the last step's, in this step's order
         if terms.hyperviscosity:
-            self.laplacian_v = ti.Vector.field(DIM, float, n)   # lap v_i over the fluid (Morris), for lap(lap v)
+            self.laplacian_v = ti.Vector.field(DIM, float)   # lap v_i over the fluid (Morris), for lap(lap v)
+            momentum_partner.append(self.laplacian_v)
+        if momentum_partner:
+            ti.root.dense(ti.i, n).place(*momentum_partner)
         if terms.reconstructed_jump:
             self.grad_v = ti.Matrix.field(DIM, DIM, float, n)
         if terms.turbulence:
