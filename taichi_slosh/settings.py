@@ -208,10 +208,11 @@ class Features:
     bulk_viscosity: float = 1.5        # beta: the momentum sees p + zeta drho/dt, zeta = beta h c, a bulk viscosity that
                                        # damps compression only: the fill's acoustic modes, which the artificial c of
                                        # Eq. (9) puts on the wall pressures; gravity waves are nearly divergence-free; 0: off
-    edge_summation: float = 0.0        # the fraction of the way, each step, that the density within 2h of a baffle's
-                                       # top edge moves to its sum, sum_j m_j W_ij (solver/corrections.py); 0: off, in
-                                       # every preset (0.1 keeps the edge's densities with its particles, but spikes
-                                       # the free surface's pressures above it: benchmarks.md, "Sixteenth round")
+    edge_summation: float = 0.005      # the fraction of the way, each step, that the density within 2h of a baffle's
+                                       # top edge moves to its sum, sum_j m_j W_ij (solver/corrections.py); 0: off.
+                                       # Without it the fill beside a baffle sinks 0.14-0.30 dx in 10 s at dx = 0.02
+                                       # and 0.01; 0.1 is no more consistent, with 2-7 times the wall-pressure noise
+                                       # (benchmarks.md, "Sixteenth" and "Seventeenth round")
 
     def changes(self) -> dict[str, Any]:
         """The switches set away from the preset's own values."""
@@ -243,11 +244,12 @@ PRESETS: dict[str, dict[str, Any]] = {
     # mode, which puts the artificial c of Eq. (9) on the wall pressures: waves damped 2-2.5
     # times less than with alpha = 0.05 and the still tank 2.5-12 times stiller ("Twelfth round").
     # wall_dissipation only acts with alpha: slip, so that --set artificial_viscosity=0.05
-    # hyperviscosity=0 gives the default of the eleventh round back
+    # hyperviscosity=0 gives the default of the eleventh round back. At a baffle's top edge the
+    # density is drawn to its sum (edge_summation; compiled only into a case with a baffle)
     "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                        density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
-                       wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.0),
+                       wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.005),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")

@@ -53,10 +53,11 @@ def test_a_still_tank_with_a_plate_stays_nearly_still():
     assert speed.max() < 0.03
 
 
-def edge_consistency(edge_summation: float, t_end: float):
-    """The consistency errors of the fluid within 4h of the plate's edge after a surge."""
-    case = ts.apply_overrides(baffle_case(dx=0.04, t_end=t_end, moving=True),
-                              settings={"features.edge_summation": edge_summation})
+def edge_consistency(edge_summation, t_end: float):
+    """The consistency errors of the fluid within 4h of the plate's edge after a surge
+    (edge_summation None: the default preset's)."""
+    settings = {} if edge_summation is None else {"features.edge_summation": edge_summation}
+    case = ts.apply_overrides(baffle_case(dx=0.04, t_end=t_end, moving=True), settings=settings)
     sim = ts.Simulation(case)
     sim.run()
     error, full = sim.diagnostics.density_consistency()
@@ -67,10 +68,10 @@ def edge_consistency(edge_summation: float, t_end: float):
 
 def test_the_density_at_a_plates_edge_follows_its_particles():
     """The flow past a plate's edge swaps pairs at once between the fluid behind the plate and
-    the rows in its place. Drawn to its sum there, the density keeps up with the particles:
-    after 3 s of surge at dx = 0.04, 95% of the fluid within 4h of the edge is within 4% of its
-    spacing's density (2.2% measured), against 8.4% without."""
-    summed, terms, _ = edge_consistency(0.1, 3.0)
+    the rows in its place. Drawn to its sum there, as the default does, the density keeps up
+    with the particles: after 3 s of surge at dx = 0.04, 95% of the fluid within 4h of the edge
+    is within 4% of its spacing's density (1.0% measured), against 8.6% without."""
+    summed, terms, _ = edge_consistency(None, 3.0)
     plain, plain_terms, _ = edge_consistency(0.0, 3.0)
     assert "edge_summation" in terms and "edge_summation" not in plain_terms
     assert len(summed) > 50 and len(plain) > 50

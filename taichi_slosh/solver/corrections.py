@@ -197,16 +197,18 @@ class ShepardFilter:
 class EdgeSummation(ShepardFilter):
     """The density drawn to its sum within 2h of a baffle's top edge: each step,
     rho_i += a (sum_j m_j W_ij / S - rho_i) over fluid and walls, a = features.edge_summation
-    (0.1: the way over about ten steps, 5 h / c), S the kernel's own sum on the start's lattice
-    (kernel.lattice_sum), and only with a full support (sum_j V_j W_ij >= MIN_SUPPORT S; a free
-    surface there keeps the continuity's density). A pair whose line of sight sweeps past the
-    edge swaps at once, at a finite distance, the fluid behind the plate for the rows in its
-    place (walls.plate_between, walls.faces). Its sum jumps, and no continuity follows a jump:
-    without this the particles that passed the edge kept 10-14% of consistency error at every
-    resolution, and with a = 0.1 they keep 2-5%. The whole way each step (a = 1) shook the still
-    tank, 4-5 times faster at 4 s. Off in every preset: at any a from 0.01 to 0.1, particle
-    pressures at the free surface above a baffle spiked to 15-150 kPa, against none above 6.7 kPa
-    without, for a cause not found (docs/benchmarks.md, "Sixteenth round")."""
+    (0.005, the default: the way over about 200 steps, 100 h / c), S the kernel's own sum on
+    the start's lattice (kernel.lattice_sum), and only with a full support (sum_j V_j W_ij >=
+    MIN_SUPPORT S; a free surface there keeps the continuity's density). A pair whose line of
+    sight sweeps past the edge swaps at once, at a finite distance, the fluid behind the plate
+    for the rows in its place (walls.plate_between, walls.faces). Its sum jumps, and no
+    continuity follows a jump: without this the particles that passed the edge kept 10-14% of
+    consistency error at every resolution, and with a = 0.005 or 0.1 they keep 2-5%. Each
+    correction is a pressure change that the fill carries as sound: at 0.1 the wall probes were
+    2-7 times as noisy, at 0.005 1.0-1.4 times. The whole way each step (a = 1) shook the still
+    tank. With it the flow over the edge runs faster, and particle pressures at the free
+    surface above the baffle spike (tens of kPa, rho c dv of surface particles that collide),
+    as they do without it at half the dx (docs/benchmarks.md, "Seventeenth round")."""
     MIN_SUPPORT = 0.95   # the Shepard filter's sums, sum_j m_j W_ij and sum_j V_j W_ij
 
     def __init__(self, case, fluid, walls, kernel, dx: float):
