@@ -1,11 +1,13 @@
 """baffle_conv.py CASE DX OUT.npz: a registry baffle case at DX to its t_end: centre of mass,
-consistency and probes (ROOT = the tree)."""
+consistency and probes (ROOT = the tree; EDGE_SUMMATION = a value for features.edge_summation,
+else the preset's)."""
 import sys, os, time
 sys.path.insert(0, os.environ.get("ROOT", "/work/main"))
 import numpy as np
 import taichi_slosh as ts
 name, dx, out = sys.argv[1], float(sys.argv[2]), sys.argv[3]
-case = ts.apply_overrides(ts.load_case(name), settings=dict(dx=dx, snapshot_interval=0.0))
+edge = {"features.edge_summation": float(os.environ["EDGE_SUMMATION"])} if "EDGE_SUMMATION" in os.environ else {}
+case = ts.apply_overrides(ts.load_case(name), settings=dict(dx=dx, snapshot_interval=0.0, **edge))
 sim = ts.Simulation(case)
 T, period = case.numerics.t_end, case.motion.surge.period
 y0 = sim.centre_of_mass()[1]

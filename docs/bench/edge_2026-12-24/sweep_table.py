@@ -1,4 +1,4 @@
-"""The a-sweep of features.edge_summation on baffle_d40 at dx = 0.02, 10 s (conv_a.py runs), with
+"""The a-sweep of features.edge_summation on baffle_d40 at dx = 0.02, 10 s (../baffles_2026-12-24/baffle_conv.py with EDGE_SUMMATION), with
 the plate hiding alone (a = 0) and a = 0.1 from ../baffles_2026-12-24/."""
 import os
 import numpy as np
