@@ -1,0 +1,8 @@
+import time; t0 = time.perf_counter()
+import taichi as ti; t1 = time.perf_counter()
+import taichi_slosh as ts; t2 = time.perf_counter()
+c = ts.apply_overrides(ts.load_case("surge_t13"), settings={"t_end": 3.0})
+sim = ts.Simulation(c); t3 = time.perf_counter()
+sim.step(); t4 = time.perf_counter()
+sim.run(); t5 = time.perf_counter()
+print(f"import taichi {t1-t0:.2f}  taichi_slosh {t2-t1:.2f}  Simulation {t3-t2:.2f}  first step {t4-t3:.2f}  run {t5-t4:.2f}  steps {sim.steps}  total {t5-t0:.2f}")
