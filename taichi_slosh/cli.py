@@ -386,7 +386,8 @@ def summary(sim, stats, out) -> str:
              f"({stats['particle_steps_per_s']:.3g} particle-steps/s), set-up {stats['setup_time_s']:.1f} s"]
     c = stats.get("density_consistency")
     if c and c["particles"]:
-        lines.append(f"  density consistency |sum m W / rho - 1|: mean {c['mean']:.2%}, 99% within {c['p99']:.2%}; "
+        lines.append(f"  density consistency |sum m W / rho - 1|: mean {c['mean']:.2%} (signed {c['signed_mean']:+.2%}), "
+                     f"99% within {c['p99']:.2%}; "
                      f"centre of mass moved {1000 * stats['centre_of_mass_drift'][1]:+.1f} mm vertically")
     for name, (t, v) in sim.series.items():
         if v:

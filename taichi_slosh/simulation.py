@@ -298,13 +298,16 @@ class Simulation:
         """How far the densities have left the spacing: |sum_j m_j W_ij / (rho_i S) - 1| over the
         particles with a complete support (walls included, no free surface within 2h), S the
         kernel's own sum on the start lattice (kernel.lattice_sum). A continuity that tracks the
-        particles keeps it near 1e-4; particles packing at a constant density raise it."""
+        particles keeps it near 1e-4; particles packing at a constant density raise it.
+        `signed_mean` keeps the sign: below 0 the particles stand farther apart than their
+        densities say (the water covers more area than its volume), above 0 they pack."""
         error, full = self.diagnostics.density_consistency()
         e = np.abs(error[full])
         if len(e) == 0:
-            return {"particles": 0, "mean": float("nan"), "p99": float("nan"), "worst": float("nan")}
-        return {"particles": int(len(e)), "mean": float(e.mean()), "p99": float(np.percentile(e, 99)),
-                "worst": float(e.max())}
+            return {"particles": 0, "mean": float("nan"), "signed_mean": float("nan"), "p99": float("nan"),
+                    "worst": float("nan")}
+        return {"particles": int(len(e)), "mean": float(e.mean()), "signed_mean": float(error[full].mean()),
+                "p99": float(np.percentile(e, 99)), "worst": float(e.max())}
 
     def stats(self, consistency: bool = True) -> dict:
         """Run statistics; consistency=False leaves out the density consistency (its kernels

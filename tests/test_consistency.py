@@ -53,6 +53,19 @@ def test_density_consistency_of_the_initial_lattice():
     assert c["particles"] == full.sum() and c["worst"] < 6e-3
 
 
+def test_the_signed_consistency_tells_spread_particles_from_packed_ones():
+    """Densities 5% over what the spacing holds read as particles spread wider than their
+    volumes (sum m W / (rho S) - 1 = 1/1.05 - 1 = -4.8%), 5% under as packed (+5.3%): the sign
+    that showed `pitch`'s water covering a fifth more area than its volume after 20 s."""
+    sim = ts.Simulation(hydrostatic_case(dx=0.02, t_end=0.01))
+    rho = sim.solver.fluid.rho.to_numpy()
+    for factor in (1.05, 1 / 1.05):
+        sim.solver.fluid.rho.from_numpy(rho * factor)
+        c = sim.density_consistency()
+        assert c["signed_mean"] == pytest.approx(1 / factor - 1, abs=2e-3)
+        assert c["mean"] == pytest.approx(abs(c["signed_mean"]), abs=2e-3)
+
+
 def test_reverse_kgc_pressure_gradient_is_exact_on_a_lattice():
     sim = ts.Simulation(hydrostatic_case(preset="delta", dx=0.02, t_end=0.01, reverse_kgc=True))
     uniform_lattice(sim)

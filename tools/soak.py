@@ -85,11 +85,12 @@ def page(soaks: list[Soak], args, smoke: bool) -> str:
         lines += [f"**This is a smoke run to t_end = {args.t_end:g} s, not the 40 s soak**: it shows that the tool "
                   "works, not that long runs keep their particles. Run `python tools/soak.py` for the soak.", ""]
     lines += ["| case | t_end (s) | reached (s) | particles | lost | volume drift | centre of mass drift x, y (mm) "
-              "| density consistency mean / p99 | wall pressure probes min..max (Pa) | particle pressure min..max (Pa) "
+              "| density consistency mean / p99 (signed mean) | wall pressure probes min..max (Pa) | particle pressure min..max (Pa) "
               "| steps | wall time (s) |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in soaks:
         c = s.consistency or {}
-        consistency = f"{c['mean']:.2%} / {c['p99']:.2%}" if c.get("particles") else "-"
+        consistency = (f"{c['mean']:.2%} / {c['p99']:.2%} ({c['signed_mean']:+.2%})" if c.get("particles")
+                       else "-")
         lines.append(f"| {s.case} | {s.t_end:g} | {s.reached:.4g} | {s.particles} | {s.particles_lost} "
                      f"| {s.volume_drift:+.2e} | {1000 * s.centre_drift[0]:+.2f}, {1000 * s.centre_drift[1]:+.2f} "
                      f"| {consistency} | {pressure_text(s)} | {s.particle_pressure[0]:.0f}..{s.particle_pressure[1]:.0f} "
@@ -97,7 +98,8 @@ def page(soaks: list[Soak], args, smoke: bool) -> str:
     failed = [s for s in soaks if s.particles_lost or s.status != "finished"]
     lines += ["", "Lost: particles outside the tank or with a non-finite state at the end (a run that "
               "turned unstable counts all). Volume: sum(m / rho) against its start. Density consistency: "
-              "`Simulation.density_consistency()` at the end, over particles with a complete support. "
+              "`Simulation.density_consistency()` at the end, over particles with a complete support "
+              "(signed mean below 0: the particles stand farther apart than their densities say). "
               "Particle pressures: extremes over checks every "
               f"{min([args.check_every] + [s.t_end for s in soaks]):g} s.", ""]
     lines.append("All cases kept every particle." if not failed else
