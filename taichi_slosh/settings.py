@@ -184,6 +184,9 @@ class Features:
     interpolation: str = "shepard"     # virtual-particle values: "shepard" | "mls"
     wall_hydrostatic: bool = True      # body-force term in the ghost pressure (Adami 2012)
     continuity_walls: str = "at_rest"  # wall velocity in the continuity: "at_rest" (the wall's) | "mirrored" (Eq. 30)
+    midpoint_continuity: bool = True   # Eq. (5)'s rate at the step's midpoint, so the density follows sum_j m_j W_ij
+                                       # to O(dt^3) a step; off: at its end, which runs ahead of the positions in
+                                       # a wave's strain (solver/terms.py; benchmarks.md, "Eighteenth round")
     density_correction_interval: int = 0  # steps between Shepard re-normalisations (Eq. 10-11); 0: off
     kgc: bool = False                  # the paper's kernel gradient correction, Eq. (16)-(17)
     kgc_min_det: float = 0.2           # below this det(L^-1) (a splash), the plain gradient
@@ -228,11 +231,11 @@ class Features:
 
 # the switches that tell the schemes apart; every preset sets all of them, since the Features
 # defaults are the default preset's and a switch left out would follow every change to it
-SCHEME_SWITCHES = ("kernel", "boundary", "continuity_walls", "density_correction_interval", "kgc", "reverse_kgc",
-                   "turbulence", "density_diffusion", "density_diffusion_form", "artificial_viscosity",
+SCHEME_SWITCHES = ("kernel", "boundary", "continuity_walls", "midpoint_continuity", "density_correction_interval",
+                   "kgc", "reverse_kgc", "turbulence", "density_diffusion", "density_diffusion_form", "artificial_viscosity",
                    "hyperviscosity", "wall_dissipation", "bulk_viscosity", "edge_summation")
-_PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", reverse_kgc=False,
-                    density_diffusion_form="hydrostatic", wall_dissipation="full", bulk_viscosity=0.0,
+_PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", midpoint_continuity=False,
+                    reverse_kgc=False, density_diffusion_form="hydrostatic", wall_dissipation="full", bulk_viscosity=0.0,
                     hyperviscosity=0.0, edge_summation=0.0)
 PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
@@ -246,14 +249,16 @@ PRESETS: dict[str, dict[str, Any]] = {
     # wall_dissipation only acts with alpha: slip, so that --set artificial_viscosity=0.05
     # hyperviscosity=0 gives the default of the eleventh round back. At a baffle's top edge the
     # density is drawn to its sum (edge_summation; compiled only into a case with a baffle)
-    "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
+    "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", midpoint_continuity=True,
+                       density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                        density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
                        wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.005),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
-    "low_dissipation": dict(kernel="cubic_spline", boundary="coupled", continuity_walls="at_rest", density_correction_interval=0,
+    "low_dissipation": dict(kernel="cubic_spline", boundary="coupled", continuity_walls="at_rest",
+                            midpoint_continuity=False, density_correction_interval=0,
                             kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
                             wall_dissipation="full", bulk_viscosity=0.0, edge_summation=0.0),

@@ -315,3 +315,31 @@ def test_the_noise_filter_keeps_the_still_tank_still(preset, t_end, bound):
     assert np.abs(sim.velocities()).max() < bound * np.sqrt(g_h)
     t, p = sim.probe("bottom")
     assert abs(np.mean(p[t > 1.0]) / (1000.0 * g_h) - 1) < 0.01
+
+
+def _density_less_its_sum(sim):
+    """rho_i - sum_j m_j W_ij over fluid and walls, by particle id."""
+    error, _ = sim.diagnostics.density_consistency()
+    rho = sim.solver.fluid.rho.to_numpy()
+    summed = (1.0 + error) * rho * sim.solver.kernel.lattice_sum(sim.solver.dx)
+    return (rho - summed)[np.argsort(sim.solver.fluid.pid.to_numpy())]
+
+
+@pytest.mark.parametrize("name, dx, t_end", [("surge_t13", 0.04, 1.0), ("pitch", 0.005, 0.4)])
+def test_the_midpoint_continuity_moves_the_density_with_its_sum(name, dx, t_end):
+    # with the density diffusion off, only Eq. (5) changes rho_i, and a particle's rho_i less its
+    # sum_j m_j W_ij must stay what it was, surface or not. At the step's midpoint the rate
+    # gives the sum's change to O(dt^3) a step (measured 7.6e-7 / 4.9e-6 of rho0); at its end it
+    # runs ahead by (dt/2) rho grad v : grad v^T a unit time (3.0e-4 / 1.0e-3, mean above 0)
+    for midpoint in (True, False):
+        case = ts.apply_overrides(ts.load_case(name), settings={
+            "features.density_diffusion": 0.0, "features.midpoint_continuity": midpoint,
+            "numerics.dx": dx, "numerics.t_end": t_end, "numerics.snapshot_interval": 0.0})
+        sim = ts.Simulation(case)
+        start = _density_less_its_sum(sim)
+        sim.run()
+        change = (_density_less_its_sum(sim) - start) / case.fluid.density
+        if midpoint:
+            assert np.abs(change).max() < 2e-5
+        else:
+            assert np.abs(change).max() > 1e-4 and change.mean() > 0

@@ -67,6 +67,28 @@ class SmoothingKernel:
         return self.derivative_scale * dw
 
     @ti.func
+    def hessian_form(self, x_ij, r2, u):
+        """u . (grad grad W_ij) u = f |u|^2 + (df/dr / r) (u . x_ij)^2, f = dW/dr / r: the
+        second-order change of W_ij as x_ij moves along u (rates.midpoint_continuity)."""
+        r = ti.max(ti.sqrt(r2), 1e-9 * self.h)   # a pair on top of itself: u . x_ij = 0
+        q = r / self.h
+        f, g = 0.0, 0.0
+        if ti.static(self.wendland):
+            t = ti.max(1.0 - 0.5 * q, 0.0)
+            f = ti.static(-5.0 * self.derivative_scale / self.h) * t * t * t
+            g = ti.static(7.5 * self.derivative_scale / self.h**2) * t * t / r
+        else:
+            d2w = 0.0
+            if q < 1.0:
+                d2w = -3.0 + 4.5 * q
+            elif q < 2.0:
+                d2w = 1.5 * (2.0 - q)
+            f = self.derivative(r) / r
+            g = (ti.static(self.derivative_scale / self.h) * d2w - f) / (r * r)
+        ux = u.dot(x_ij)
+        return f * u.norm_sqr() + g * ux * ux
+
+    @ti.func
     def gradient(self, x_ij, r):
         """grad_i W_ij for a pair at distance r > 0."""
         return x_ij / r * self.derivative(r)
@@ -97,6 +119,15 @@ class SmoothingKernel:
         else:
             w = np.where(q < 1, 1 - 1.5 * q**2 + 0.75 * q**3, np.where(q < 2, 0.25 * (2 - q) ** 3, 0.0))
         return self.value_scale * w
+
+    def second_derivative_np(self, r):
+        """d2W/dr2, numpy."""
+        q = np.asarray(r, dtype=float) / self.h
+        if self.wendland:
+            d2w = np.where(q < 2, (1 - 0.5 * q) ** 2 * (10 * q - 5), 0.0)
+        else:
+            d2w = np.where(q < 1, -3 + 4.5 * q, np.where(q < 2, 1.5 * (2 - q), 0.0))
+        return self.derivative_scale / self.h * d2w
 
     def derivative_np(self, r):
         """numpy twin of derivative."""

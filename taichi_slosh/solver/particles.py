@@ -25,6 +25,7 @@ class TermSet:
     kgc: bool                    # kernel gradient correction (Eq. 16-17), L_i in pressure and continuity
     reverse_kgc: bool            # the conservative pressure pair (p_i L_j + p_j L_i)
     continuity_walls_at_rest: bool   # the wall's own velocity in the continuity, not Eq. (30)'s
+    midpoint_continuity: bool    # the continuity's rate at the step's midpoint (terms.midpoint_continuity)
     density_gradient: bool       # renormalised grad rho, for the delta-SPH term
     turbulence: bool             # RANS eddy viscosity (Eq. 20-24)
     laminar_viscosity: bool      # Eq. (6) second term, off for an inviscid fluid
@@ -54,6 +55,7 @@ class TermSet:
             kgc=f.kgc,
             reverse_kgc=f.reverse_kgc,
             continuity_walls_at_rest=f.continuity_walls == "at_rest",
+            midpoint_continuity=f.midpoint_continuity,
 
             density_gradient=f.density_diffusion > 0 and f.density_diffusion_form == "renormalised",
             turbulence=f.turbulence,

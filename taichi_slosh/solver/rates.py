@@ -13,6 +13,7 @@ ContinuityState = struct(
     C=matrix(DIM, DIM),     # sum m_j v_ij (x) grad W: the KGC rate is L_i : C
     gravity=vector(DIM),    # for the hydrostatic form of the diffusion
     grad_rho=vector(DIM),   # for its renormalised form
+    half_dt=float,          # for the midpoint continuity
     drho=float)
 
 MomentumState = struct(
@@ -22,9 +23,10 @@ MomentumState = struct(
 
 @ti.data_oriented
 class Rates:
-    def __init__(self, case, fluid, walls, corrections, terms, sound_speed: float):
+    def __init__(self, case, fluid, walls, corrections, terms, kernel, sound_speed: float):
         f = case.features
         self.fluid_set, self.walls, self.corrections, self.terms = fluid, walls, corrections, terms
+        self.kernel = kernel
         self.h = case.h_factor * case.numerics.dx
         self.c = sound_speed
         self.c2 = sound_speed**2
@@ -82,10 +84,11 @@ class Rates:
 
     # ---------------------------------------------------------------- Eq. (5)
     @ti.func
-    def continuity_begin(self, i, frame):
+    def continuity_begin(self, i, frame, dt):
+        """dt: this step's, which took the particles from x - dt v to x."""
         fl = self.fluid_set
         s = ContinuityState(v=fl.v[i], rho=fl.rho[i], C=ti.Matrix.zero(float, DIM, DIM), gravity=frame.gravity,
-                            grad_rho=ti.Vector.zero(float, DIM), drho=0.0)
+                            grad_rho=ti.Vector.zero(float, DIM), half_dt=0.5 * dt, drho=0.0)
         if ti.static(self.terms.density_gradient):
             s.grad_rho = fl.grad_rho_previous[i]
         elif ti.static(self.terms.density_diffusion and self.terms.rotation):
@@ -105,10 +108,10 @@ class Rates:
         self.fluid_set.drho[i] = drho
 
     @ti.func
-    def density_rate(self, i, pairs: ti.template(), frame, relist):
+    def density_rate(self, i, pairs: ti.template(), frame, dt, relist):
         """Eq. (5) for particle i as the step's first pass over the fluid (a case without the
         gradient pass); relist: its pairs are listed first (Neighbours.each_recording)."""
-        s = self.continuity_begin(i, frame)
+        s = self.continuity_begin(i, frame, dt)
         pairs.each_recording(i, self.continuity, s, relist)
         self.continuity_finish(i, s)
 
@@ -133,11 +136,15 @@ class Rates:
             fl.acc[i] = s.acc + self.body_force(x_i, v_i, frame)
 
     @ti.func
-    def add_continuity(self, s: ti.template(), m_j, v_ij, grad_w):
+    def add_continuity(self, s: ti.template(), m_j, v_ij, x_ij, r2, grad_w, moves: ti.template()):
+        """moves: x_ij moved by dt v_ij over the step (a fluid pair; a wall pair with the wall's
+        own velocity), so the midpoint continuity applies."""
         if ti.static(self.terms.kgc):
             s.C += m_j * v_ij.outer_product(grad_w)
         else:
             s.drho += physics.continuity_rate(m_j, v_ij, grad_w)
+        if ti.static(moves and self.terms.midpoint_continuity):
+            s.drho += physics.midpoint_continuity(m_j, s.half_dt, self.kernel.hessian_form(x_ij, r2, v_ij))
 
     @ti.func
     def viscous_reciprocal(self, rho_i, rho_j, r2, fluid_pair: ti.template()):
@@ -189,7 +196,7 @@ class _Continuity(_RateTask):
     def fluid_gradient(self, i, j, x_ij, r2, grad_w, softened, s: ti.template()):
         rt, fl = self.rates, self.rates.fluid_set
         m_j, rho_j = fl.mass[j], fl.rho[j]
-        rt.add_continuity(s, m_j, s.v - fl.v[j], grad_w)
+        rt.add_continuity(s, m_j, s.v - fl.v[j], x_ij, r2, grad_w, True)
         if ti.static(rt.terms.density_diffusion):
             jump = 0.0   # rho_j - rho_i of the smooth field, taken out of the diffusion
             if ti.static(rt.terms.density_gradient):
@@ -205,7 +212,7 @@ class _Continuity(_RateTask):
         v_b = w.v[b]
         if ti.static(rt.terms.continuity_walls_at_rest):
             v_b = ti.Vector.zero(float, DIM)   # the wall's own velocity in the tank frame
-        rt.add_continuity(s, w.mass[b], s.v - v_b, grad_w)
+        rt.add_continuity(s, w.mass[b], s.v - v_b, x_ib, r2, grad_w, rt.terms.continuity_walls_at_rest)
 
 
 @ti.data_oriented

@@ -144,7 +144,7 @@ class Solver:
         self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.kernel, self.status)
         self.shepard = ShepardFilter(self.fluid, self.walls, self.kernel)
         self.edge_summation = EdgeSummation(case, self.fluid, self.walls, self.kernel, n.dx) if self.terms.edge_summation else None
-        self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, sound_speed)
+        self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, self.kernel, sound_speed)
         self.first_pass = _GradientsAndContinuity(self.corrections, self.rates.continuity)
         self.wall_values = _WallValues(self.walls, self.pairs)
         self.phases = self._phases()
@@ -373,12 +373,12 @@ class Solver:
         removes the hydrostatic and linear jump, and one step's lag changes it by O(dt)."""
         frame = args.frame
         if ti.static(self.terms.gradients):
-            s = FirstPassState(gradient=self.corrections.begin(i), continuity=self.rates.continuity_begin(i, frame))
+            s = FirstPassState(gradient=self.corrections.begin(i), continuity=self.rates.continuity_begin(i, frame, args.dt))
             self.pairs.each_recording(i, self.first_pass, s, args.relist)
             self.corrections.finish(i, s.gradient)
             self.rates.continuity_finish(i, s.continuity)
         else:
-            self.rates.density_rate(i, self.pairs, frame, args.relist)
+            self.rates.density_rate(i, self.pairs, frame, args.dt, args.relist)
 
     @ti.func
     def _momentum(self, i, args):

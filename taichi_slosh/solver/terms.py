@@ -24,6 +24,16 @@ def continuity_rate(m_j, v_ij, grad_c):
 
 
 @ti.func
+def midpoint_continuity(m_j, half_dt, hessian_form):
+    """Eq. (5)'s rate moved from the step's end, where the pass takes it, to its midpoint:
+    -(dt/2) m_j v_ij.(grad grad W_ij) v_ij, so that dt drho is the change of sum_j m_j W_ij over
+    the step to O(dt^3). At the end alone it runs ahead of the positions by (dt/2) rho
+    [(div v)^2 + grad v : grad v^T] a unit time, which never cancels (positive in a wave's strain):
+    -1%/s in the density consistency of the registry's `pitch` (docs/benchmarks.md, "Eighteenth round")."""
+    return -half_dt * m_j * hessian_form
+
+
+@ti.func
 def pressure_acceleration(m_j, p_i, inverse_rho_i, p_j, inverse_rho_j, grad_c):
     """Eq. (6), first term: -m_j (p_i / rho_i^2 + p_j / rho_j^2) grad_c."""
     return -m_j * (p_i * inverse_rho_i * inverse_rho_i + p_j * inverse_rho_j * inverse_rho_j) * grad_c
