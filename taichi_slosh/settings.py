@@ -189,7 +189,8 @@ class Features:
                                        # a wave's strain (solver/terms.py; benchmarks.md, "Eighteenth round")
     density_correction_interval: int = 0  # steps between Shepard re-normalisations (Eq. 10-11); 0: off
     kgc: bool = False                  # the paper's kernel gradient correction, Eq. (16)-(17)
-    kgc_min_det: float = 0.2           # below this det(L^-1) (a splash), the plain gradient
+    kgc_min_det: float = 0.2           # below this det(L^-1) (a splash), the plain gradient (the paper's KGC), and
+                                       # the blended L in the diffusion's grad rho (density_gradient_correction)
     kgc_min_support: float = 0.95      # pressure, continuity: L_i only where sum_j V_j W_ij >= this
     reverse_kgc: bool = True           # the conservative pair -(p_i L_j + p_j L_i) (Zhang et al. 2024)
     kgc_blend: float = 0.9             # reverse KGC: L = w M^-1 + (1 - w) I, w = det M / (det M + max(a - det M, 0))
@@ -198,6 +199,9 @@ class Features:
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2
     density_diffusion: float = 0.1     # delta of the delta-SPH term; 0: off
     density_diffusion_form: str = "renormalised"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
+    density_gradient_correction: str = "inverse"  # that grad rho's correction: "inverse" (M^-1 wherever det M > kgc_min_det,
+                                       # the blend below) | "blended" (the reverse KGC's L, which under-reads the
+                                       # hydrostatic gradient at the surface: benchmarks.md, "Nineteenth round")
     artificial_viscosity: float = 0.0  # Monaghan's alpha; 0: off
     viscosity_jump: str = "plain"      # velocity jump the dissipation sees: "plain" (v_i - v_j) | "reconstructed" (less its linear part)
     wall_dissipation: str = "slip"     # the jump the dissipation sees in a wall pair: "full" (v_i - v_b, Eq. 30's
@@ -232,10 +236,12 @@ class Features:
 # the switches that tell the schemes apart; every preset sets all of them, since the Features
 # defaults are the default preset's and a switch left out would follow every change to it
 SCHEME_SWITCHES = ("kernel", "boundary", "continuity_walls", "midpoint_continuity", "density_correction_interval",
-                   "kgc", "reverse_kgc", "turbulence", "density_diffusion", "density_diffusion_form", "artificial_viscosity",
+                   "kgc", "reverse_kgc", "turbulence", "density_diffusion", "density_diffusion_form",
+                   "density_gradient_correction", "artificial_viscosity",
                    "hyperviscosity", "wall_dissipation", "bulk_viscosity", "edge_summation")
 _PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", midpoint_continuity=False,
-                    reverse_kgc=False, density_diffusion_form="hydrostatic", wall_dissipation="full", bulk_viscosity=0.0,
+                    reverse_kgc=False, density_diffusion_form="hydrostatic", density_gradient_correction="blended",
+                    wall_dissipation="full", bulk_viscosity=0.0,
                     hyperviscosity=0.0, edge_summation=0.0)
 PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
@@ -252,7 +258,8 @@ PRESETS: dict[str, dict[str, Any]] = {
     "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", midpoint_continuity=True,
                        density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
-                       density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
+                       density_diffusion_form="renormalised", density_gradient_correction="inverse",
+                       artificial_viscosity=0.0, hyperviscosity=0.01,
                        wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.005),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
@@ -260,7 +267,8 @@ PRESETS: dict[str, dict[str, Any]] = {
     "low_dissipation": dict(kernel="cubic_spline", boundary="coupled", continuity_walls="at_rest",
                             midpoint_continuity=False, density_correction_interval=0,
                             kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
-                            density_diffusion_form="renormalised", artificial_viscosity=0.0, hyperviscosity=0.01,
+                            density_diffusion_form="renormalised", density_gradient_correction="blended",
+                            artificial_viscosity=0.0, hyperviscosity=0.01,
                             wall_dissipation="full", bulk_viscosity=0.0, edge_summation=0.0),
     # the paper's baseline: simple repulsive boundary, no corrections, no turbulence
     "traditional": dict(_PAPER_WALLS, boundary="repulsive", density_correction_interval=0, kgc=False,
@@ -789,6 +797,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
            f"features.continuity_walls: must be mirrored or at_rest, got {f.continuity_walls!r}")
     _check(f.density_diffusion_form in ("hydrostatic", "renormalised"),
            f"features.density_diffusion_form: must be hydrostatic or renormalised, got {f.density_diffusion_form!r}")
+    _check(f.density_gradient_correction in ("inverse", "blended"),
+           f"features.density_gradient_correction: must be inverse or blended, got {f.density_gradient_correction!r}")
     _fraction_range(f.smagorinsky, "features.smagorinsky", 0.0, 1.0)
     _fraction_range(f.isotropic_coefficient, "features.isotropic_coefficient", 0.0, 1.0)
     _fraction_range(f.density_diffusion, "features.density_diffusion", 0.0, 1.0)

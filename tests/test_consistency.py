@@ -107,6 +107,33 @@ def test_renormalised_density_diffusion_vanishes_on_a_linear_density(form):
         assert worst > 1e-3      # only the hydrostatic part is taken out
 
 
+@pytest.mark.parametrize("correction", ["inverse", "blended"])
+def test_the_diffusion_leaves_a_linear_density_alone_at_the_surface(correction):
+    # the default's psi_ij with grad rho corrected by M^-1 is exact for a linear density on a
+    # truncated support too (measured 8e-14 of the scale in the top 2h); the reverse KGC's blended
+    # L reads the surface rows' gradient short (0.18), and the diffusion takes density out of the
+    # rows under the surface (benchmarks.md, "Nineteenth round": their sums stood 1.9% above
+    # their densities after 10 s of surge_t13)
+    case = hydrostatic_case(preset="consistent", dx=0.015, t_end=0.01, density_gradient_correction=correction)
+    sim = ts.Simulation(case)
+    x = sim.solver.fluid.x.to_numpy()
+    slope = 3 * 1000.0 * 9.81 / sim.sound_speed**2     # three times the hydrostatic gradient
+    sim.solver.fluid.rho.from_numpy(1000.0 + slope * (0.3 - x[:, 1]))
+    sim.solver.fluid.v.fill(0.0)
+    sim.refresh()
+    drho = sim.solver.fluid.drho.to_numpy()
+    top = x[:, 1].max()
+    L = sim.case.tank.length
+    surface = (x[:, 1] > top - 2 * sim.solver.h) & (x[:, 0] > 4.5 * sim.solver.h) & (x[:, 0] < L - 4.5 * sim.solver.h)
+    assert surface.sum() > 20
+    scale = sim.case.features.density_diffusion * sim.solver.h * sim.sound_speed * slope / sim.solver.h
+    worst = np.abs(drho[surface]).max() / scale
+    if correction == "inverse":
+        assert worst < 1e-9
+    else:
+        assert worst > 1e-3
+
+
 def short_pitch(preset, **settings):
     case = ts.load_case("pitch_pressure_4deg")
     case = ts.apply_overrides(case, preset=preset, settings=settings)

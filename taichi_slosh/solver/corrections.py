@@ -86,6 +86,20 @@ class GradientCorrection:
         return L
 
     @ti.func
+    def density_gradient_matrix(self, M, L):
+        """The correction of the diffusion's grad rho: M^-1 itself wherever det M > kgc_min_det
+        (the renormalisation of Antuono et al. 2010), L below. The blended L reads a truncated
+        support's hydrostatic gradient short (by about a fifth at det M = 0.5), so psi_ij of a
+        pair with a surface particle is not zero at rest, and the diffusion moves density out of
+        the rows under the surface: their sums stood 1.9% above their densities after 10 s of
+        surge_t13 (99th percentile, n = 20; 1.3% with the inverse; benchmarks.md, "Nineteenth round")."""
+        G = L
+        if ti.static(self.terms.inverse_density_gradient):
+            if M.determinant() > self.min_det:
+                G = M.inverse()
+        return G
+
+    @ti.func
     def begin(self, i):
         """The sums of fluid particle i before its walk."""
         fl = self.fluid_set
@@ -115,7 +129,7 @@ class GradientCorrection:
         if ti.static(self.terms.kgc):
             fl.support_sum[i] = s.support
         if ti.static(self.terms.density_gradient):
-            fl.grad_rho[i] = L @ s.D
+            fl.grad_rho[i] = self.density_gradient_matrix(s.M, L) @ s.D
         if ti.static(self.terms.hyperviscosity):
             # of v_ij less G x_ij, its linear part: a linear field (a wave, locally) leaves nothing,
             # particle noise all of its Laplacian. Without this, nu_num of the free mode at n = 24

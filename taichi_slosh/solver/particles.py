@@ -27,6 +27,7 @@ class TermSet:
     continuity_walls_at_rest: bool   # the wall's own velocity in the continuity, not Eq. (30)'s
     midpoint_continuity: bool    # the continuity's rate at the step's midpoint (terms.midpoint_continuity)
     density_gradient: bool       # renormalised grad rho, for the delta-SPH term
+    inverse_density_gradient: bool   # ... corrected with M^-1 itself where det M allows
     turbulence: bool             # RANS eddy viscosity (Eq. 20-24)
     laminar_viscosity: bool      # Eq. (6) second term, off for an inviscid fluid
     density_diffusion: bool      # delta-SPH
@@ -58,6 +59,8 @@ class TermSet:
             midpoint_continuity=f.midpoint_continuity,
 
             density_gradient=f.density_diffusion > 0 and f.density_diffusion_form == "renormalised",
+            inverse_density_gradient=(f.density_diffusion > 0 and f.density_diffusion_form == "renormalised"
+                                      and f.density_gradient_correction == "inverse"),
             turbulence=f.turbulence,
             laminar_viscosity=case.fluid.viscosity > 0,
             density_diffusion=f.density_diffusion > 0,
