@@ -84,6 +84,17 @@ def test_reverse_kgc_pressure_gradient_is_exact_on_a_lattice():
     assert np.abs(plain[:, 1] / b[1] - 1).min() > 5e-3
 
 
+def _rates_on_a_linear_density(sim):
+    """drho_i of the fluid at rest with three times the hydrostatic density gradient, over the
+    diffusion's own scale delta c slope (so 1 is the diffusion of a gradient left whole)."""
+    x = sim.solver.fluid.x.to_numpy()
+    slope = 3 * 1000.0 * 9.81 / sim.sound_speed**2
+    sim.solver.fluid.rho.from_numpy(1000.0 + slope * (0.3 - x[:, 1]))
+    sim.solver.fluid.v.fill(0.0)
+    sim.refresh()
+    return sim.solver.fluid.drho.to_numpy() / (sim.case.features.density_diffusion * sim.sound_speed * slope)
+
+
 @pytest.mark.parametrize("form", ["renormalised", "hydrostatic"])
 def test_renormalised_density_diffusion_vanishes_on_a_linear_density(form):
     # kgc_blend 0.5: the disordered bulk (det M about 0.9) gets the full L
@@ -91,16 +102,10 @@ def test_renormalised_density_diffusion_vanishes_on_a_linear_density(form):
                             artificial_viscosity=0.0, kgc_blend=0.5)
     sim = ts.Simulation(case)
     disorder(sim, seed=4, amplitude=0.1)
-    x = sim.solver.fluid.x.to_numpy()
-    slope = 3 * 1000.0 * 9.81 / sim.sound_speed**2     # three times the hydrostatic gradient
-    sim.solver.fluid.rho.from_numpy(1000.0 + slope * (0.3 - x[:, 1]))
-    sim.solver.fluid.v.fill(0.0)
-    sim.refresh()
-    drho = sim.solver.fluid.drho.to_numpy()
+    drho = _rates_on_a_linear_density(sim)
     inside = interior(sim, margin=4.5 * sim.solver.h)   # j and its support clear of walls and surface
     assert inside.sum() > 50
-    scale = sim.case.features.density_diffusion * sim.solver.h * sim.sound_speed * slope / sim.solver.h
-    worst = np.abs(drho[inside]).max() / scale
+    worst = np.abs(drho[inside]).max()
     if form == "renormalised":
         assert worst < 1e-9      # psi_ij = 0 for a linear field, on any cloud
     else:
@@ -116,18 +121,13 @@ def test_the_diffusion_leaves_a_linear_density_alone_at_the_surface(correction):
     # their densities after 10 s of surge_t13)
     case = hydrostatic_case(preset="consistent", dx=0.015, t_end=0.01, density_gradient_correction=correction)
     sim = ts.Simulation(case)
+    drho = _rates_on_a_linear_density(sim)
     x = sim.solver.fluid.x.to_numpy()
-    slope = 3 * 1000.0 * 9.81 / sim.sound_speed**2     # three times the hydrostatic gradient
-    sim.solver.fluid.rho.from_numpy(1000.0 + slope * (0.3 - x[:, 1]))
-    sim.solver.fluid.v.fill(0.0)
-    sim.refresh()
-    drho = sim.solver.fluid.drho.to_numpy()
     top = x[:, 1].max()
     L = sim.case.tank.length
     surface = (x[:, 1] > top - 2 * sim.solver.h) & (x[:, 0] > 4.5 * sim.solver.h) & (x[:, 0] < L - 4.5 * sim.solver.h)
     assert surface.sum() > 20
-    scale = sim.case.features.density_diffusion * sim.solver.h * sim.sound_speed * slope / sim.solver.h
-    worst = np.abs(drho[surface]).max() / scale
+    worst = np.abs(drho[surface]).max()
     if correction == "inverse":
         assert worst < 1e-9
     else:
