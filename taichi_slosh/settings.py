@@ -199,9 +199,10 @@ class Features:
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2
     density_diffusion: float = 0.1     # delta of the delta-SPH term; 0: off
     density_diffusion_form: str = "renormalised"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
-    density_gradient_correction: str = "inverse"  # that grad rho's correction: "inverse" (M^-1 wherever det M > kgc_min_det,
-                                       # the blend below) | "blended" (the reverse KGC's L, which under-reads the
-                                       # hydrostatic gradient at the surface: benchmarks.md, "Nineteenth round")
+    density_gradient_correction: str = "blended"  # that grad rho's correction: "blended" (the reverse KGC's L, which
+                                       # under-reads the hydrostatic gradient at the surface) | "inverse" (M^-1 wherever
+                                       # det M > kgc_min_det: a third less inconsistency in surge, but the still tank
+                                       # keeps moving at n = 20; benchmarks.md, "Nineteenth round")
     artificial_viscosity: float = 0.0  # Monaghan's alpha; 0: off
     viscosity_jump: str = "plain"      # velocity jump the dissipation sees: "plain" (v_i - v_j) | "reconstructed" (less its linear part)
     wall_dissipation: str = "slip"     # the jump the dissipation sees in a wall pair: "full" (v_i - v_b, Eq. 30's
@@ -258,7 +259,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", midpoint_continuity=True,
                        density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
-                       density_diffusion_form="renormalised", density_gradient_correction="inverse",
+                       density_diffusion_form="renormalised", density_gradient_correction="blended",
                        artificial_viscosity=0.0, hyperviscosity=0.01,
                        wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.005),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half

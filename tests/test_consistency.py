@@ -114,9 +114,9 @@ def test_renormalised_density_diffusion_vanishes_on_a_linear_density(form):
 
 @pytest.mark.parametrize("correction", ["inverse", "blended"])
 def test_the_diffusion_leaves_a_linear_density_alone_at_the_surface(correction):
-    # the default's psi_ij with grad rho corrected by M^-1 is exact for a linear density on a
-    # truncated support too (measured 8e-14 of the scale in the top 2h); the reverse KGC's blended
-    # L reads the surface rows' gradient short (0.18), and the diffusion takes density out of the
+    # psi_ij with grad rho corrected by M^-1 is exact for a linear density on a truncated support
+    # too (measured 8e-14 of the scale in the top 2h); the reverse KGC's blended L, the default's,
+    # reads the surface rows' gradient short (0.18), and the diffusion takes density out of the
     # rows under the surface (benchmarks.md, "Nineteenth round": their sums stood 1.9% above
     # their densities after 10 s of surge_t13)
     case = hydrostatic_case(preset="consistent", dx=0.015, t_end=0.01, density_gradient_correction=correction)
