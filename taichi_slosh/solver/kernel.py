@@ -120,15 +120,6 @@ class SmoothingKernel:
             w = np.where(q < 1, 1 - 1.5 * q**2 + 0.75 * q**3, np.where(q < 2, 0.25 * (2 - q) ** 3, 0.0))
         return self.value_scale * w
 
-    def second_derivative_np(self, r):
-        """d2W/dr2, numpy."""
-        q = np.asarray(r, dtype=float) / self.h
-        if self.wendland:
-            d2w = np.where(q < 2, (1 - 0.5 * q) ** 2 * (10 * q - 5), 0.0)
-        else:
-            d2w = np.where(q < 1, -3 + 4.5 * q, np.where(q < 2, 1.5 * (2 - q), 0.0))
-        return self.derivative_scale / self.h * d2w
-
     def derivative_np(self, r):
         """numpy twin of derivative."""
         q = np.asarray(r, dtype=float) / self.h

@@ -48,6 +48,7 @@ class TermSet:
         f = case.features
         coupled = f.boundary == "coupled"
         dissipates = f.artificial_viscosity > 0 or f.riemann_limiter > 0   # the terms that act on a velocity jump
+        renormalised = f.density_diffusion > 0 and f.density_diffusion_form == "renormalised"
         return cls(
             ghost_layers=coupled,
             mls_walls=f.interpolation == "mls",
@@ -58,9 +59,8 @@ class TermSet:
             continuity_walls_at_rest=f.continuity_walls == "at_rest",
             midpoint_continuity=f.midpoint_continuity,
 
-            density_gradient=f.density_diffusion > 0 and f.density_diffusion_form == "renormalised",
-            inverse_density_gradient=(f.density_diffusion > 0 and f.density_diffusion_form == "renormalised"
-                                      and f.density_gradient_correction == "inverse"),
+            density_gradient=renormalised,
+            inverse_density_gradient=renormalised and f.density_gradient_correction == "inverse",
             turbulence=f.turbulence,
             laminar_viscosity=case.fluid.viscosity > 0,
             density_diffusion=f.density_diffusion > 0,
