@@ -199,6 +199,8 @@ class Features:
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2
     density_diffusion: float = 0.1     # delta of the delta-SPH term; 0: off
     density_diffusion_form: str = "renormalised"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
+                                       # | "dynamic" (both: the frame's rho0 g.x / c^2 exactly, and the renormalised grad of
+                                       # what is left, so the hydrostatic part is exact where L reads short, at the surface)
     density_gradient_correction: str = "blended"  # that grad rho's correction: "blended" (the reverse KGC's L, which
                                        # under-reads the hydrostatic gradient at the surface) | "inverse" (M^-1 wherever
                                        # det M > kgc_min_det: a third less inconsistency in surge, but the still tank
@@ -796,8 +798,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
            "corrections of the same pressure term); set kgc=off")
     _check(f.continuity_walls in ("mirrored", "at_rest"),
            f"features.continuity_walls: must be mirrored or at_rest, got {f.continuity_walls!r}")
-    _check(f.density_diffusion_form in ("hydrostatic", "renormalised"),
-           f"features.density_diffusion_form: must be hydrostatic or renormalised, got {f.density_diffusion_form!r}")
+    _check(f.density_diffusion_form in ("hydrostatic", "renormalised", "dynamic"),
+           f"features.density_diffusion_form: must be hydrostatic, renormalised or dynamic, got {f.density_diffusion_form!r}")
     _check(f.density_gradient_correction in ("inverse", "blended"),
            f"features.density_gradient_correction: must be inverse or blended, got {f.density_gradient_correction!r}")
     _fraction_range(f.smagorinsky, "features.smagorinsky", 0.0, 1.0)

@@ -84,18 +84,18 @@ def test_reverse_kgc_pressure_gradient_is_exact_on_a_lattice():
     assert np.abs(plain[:, 1] / b[1] - 1).min() > 5e-3
 
 
-def _rates_on_a_linear_density(sim):
-    """drho_i of the fluid at rest with three times the hydrostatic density gradient, over the
+def _rates_on_a_linear_density(sim, times_hydrostatic=3.0):
+    """drho_i of the fluid at rest with a multiple of the hydrostatic density gradient, over the
     diffusion's own scale delta c slope (so 1 is the diffusion of a gradient left whole)."""
     x = sim.solver.fluid.x.to_numpy()
-    slope = 3 * 1000.0 * 9.81 / sim.sound_speed**2
+    slope = times_hydrostatic * 1000.0 * 9.81 / sim.sound_speed**2
     sim.solver.fluid.rho.from_numpy(1000.0 + slope * (0.3 - x[:, 1]))
     sim.solver.fluid.v.fill(0.0)
     sim.refresh()
     return sim.solver.fluid.drho.to_numpy() / (sim.case.features.density_diffusion * sim.sound_speed * slope)
 
 
-@pytest.mark.parametrize("form", ["renormalised", "hydrostatic"])
+@pytest.mark.parametrize("form", ["renormalised", "dynamic", "hydrostatic"])
 def test_renormalised_density_diffusion_vanishes_on_a_linear_density(form):
     # kgc_blend 0.5: the disordered bulk (det M about 0.9) gets the full L
     case = hydrostatic_case(preset="delta", dx=0.015, t_end=0.01, density_diffusion_form=form,
@@ -106,32 +106,40 @@ def test_renormalised_density_diffusion_vanishes_on_a_linear_density(form):
     inside = interior(sim, margin=4.5 * sim.solver.h)   # j and its support clear of walls and surface
     assert inside.sum() > 50
     worst = np.abs(drho[inside]).max()
-    if form == "renormalised":
+    if form in ("renormalised", "dynamic"):
         assert worst < 1e-9      # psi_ij = 0 for a linear field, on any cloud
     else:
         assert worst > 1e-3      # only the hydrostatic part is taken out
 
 
-@pytest.mark.parametrize("correction", ["inverse", "blended"])
-def test_the_diffusion_leaves_a_linear_density_alone_at_the_surface(correction):
+@pytest.mark.parametrize("settings, times_hydrostatic, exact", [
+    ({"density_gradient_correction": "inverse"}, 3.0, True),
+    ({"density_gradient_correction": "blended"}, 3.0, False),
+    ({"density_diffusion_form": "dynamic"}, 1.0, True),
+    ({"density_diffusion_form": "renormalised"}, 1.0, False)])
+def test_the_diffusion_leaves_a_linear_density_alone_at_the_surface(settings, times_hydrostatic, exact):
     # psi_ij with grad rho corrected by M^-1 is exact for a linear density on a truncated support
     # too (measured 8e-14 of the scale in the top 2h); the reverse KGC's blended L, the default's,
     # reads the surface rows' gradient short (0.18), and the diffusion takes density out of the
     # rows under the surface (benchmarks.md, "Nineteenth round": their sums stood 1.9% above
-    # their densities after 10 s of surge_t13)
-    case = hydrostatic_case(preset="consistent", dx=0.015, t_end=0.01, density_gradient_correction=correction)
+    # their densities after 10 s of surge_t13). The dynamic form takes the frame's hydrostatic
+    # rho0 g.x_ji / c^2 out of psi_ij exactly and renormalises what is left, so a still tank's
+    # density is no source at the surface whatever L reads there (5e-13; "Twentieth round").
+    # Beside a wall the ghosts above the fill read p = 0, not the linear field's negative
+    # pressure, so the top rows there are left out (0.06 with the dynamic form)
+    case = hydrostatic_case(preset="consistent", dx=0.015, t_end=0.01, **settings)
     sim = ts.Simulation(case)
-    drho = _rates_on_a_linear_density(sim)
+    drho = _rates_on_a_linear_density(sim, times_hydrostatic)
     x = sim.solver.fluid.x.to_numpy()
     top = x[:, 1].max()
     L = sim.case.tank.length
     surface = (x[:, 1] > top - 2 * sim.solver.h) & (x[:, 0] > 4.5 * sim.solver.h) & (x[:, 0] < L - 4.5 * sim.solver.h)
     assert surface.sum() > 20
     worst = np.abs(drho[surface]).max()
-    if correction == "inverse":
+    if exact:
         assert worst < 1e-9
     else:
-        assert worst > 1e-3
+        assert worst > 1e-2
 
 
 def short_pitch(preset, **settings):

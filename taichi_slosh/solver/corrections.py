@@ -12,6 +12,7 @@ GradientSums = struct(
     M=matrix(DIM, DIM),   # sum V_j grad W (x) (x_j - x_i): L_i^-1
     G=matrix(DIM, DIM),   # sum V_j (v_j - v_i) (x) grad W: grad v
     D=vector(DIM),        # sum V_j (rho_j - rho_i) grad W: grad rho
+    hydrostatic=vector(DIM),  # rho0 g / c^2, the frame's uniform hydrostatic grad rho (the dynamic diffusion form)
     support=float,        # sum V_j W_ij, self included: 1 inside the fluid (KGC only)
     # the hyperviscosity's Laplacian, over the fluid alone: sum_j k_ij v_ij / m_i and sum_j k_ij x_ij / m_i
     # (terms.laplacian_weight), and M and sum V_j (v_j - v_i) (x) grad W for the velocity's linear part
@@ -28,8 +29,9 @@ class GradientCorrection:
     """Fills L_i (KGC) and, with turbulence, nu_t and the Reynolds stress R_i."""
     includes_self = False
 
-    def __init__(self, case, fluid, walls, terms, kernel, status_field):
+    def __init__(self, case, fluid, walls, terms, kernel, status_field, sound_speed):
         f = case.features
+        self.hydrostatic_scale = case.fluid.density / sound_speed**2
         self.fluid_set, self.walls, self.terms, self.status = fluid, walls, terms, status_field
         self.h = case.h_factor * case.numerics.dx
         self.kernel = kernel
@@ -54,7 +56,10 @@ class GradientCorrection:
             if ti.static(self.terms.velocity_gradient):
                 s.G += G
         if ti.static(self.terms.density_gradient):
-            s.D += V * (rho_j - s.rho) * gw
+            jump = rho_j - s.rho
+            if ti.static(self.terms.dynamic_density_gradient):
+                jump += s.hydrostatic.dot(x_ij)   # of rho less the frame's rho0 g.x / c^2
+            s.D += V * jump * gw
         if ti.static(self.terms.kgc):
             s.support += V * self.kernel.value(ti.sqrt(r2))
 
@@ -100,11 +105,14 @@ class GradientCorrection:
         return G
 
     @ti.func
-    def begin(self, i):
+    def begin(self, i, frame):
         """The sums of fluid particle i before its walk."""
         fl = self.fluid_set
+        hydrostatic = ti.Vector.zero(float, DIM)
+        if ti.static(self.terms.dynamic_density_gradient):
+            hydrostatic = self.hydrostatic_scale * frame.gravity
         return GradientSums(v=fl.v[i], rho=fl.rho[i], M=ti.Matrix.zero(float, DIM, DIM),
-                            G=ti.Matrix.zero(float, DIM, DIM), D=ti.Vector.zero(float, DIM),
+                            G=ti.Matrix.zero(float, DIM, DIM), D=ti.Vector.zero(float, DIM), hydrostatic=hydrostatic,
                             support=self.kernel.value(0.0) * fl.mass[i] / fl.rho[i],
                             laplacian_v=ti.Vector.zero(float, DIM), laplacian_x=ti.Vector.zero(float, DIM),
                             fluid_M=ti.Matrix.zero(float, DIM, DIM), fluid_G=ti.Matrix.zero(float, DIM, DIM))

@@ -28,6 +28,7 @@ class TermSet:
     midpoint_continuity: bool    # the continuity's rate at the step's midpoint (terms.midpoint_continuity)
     density_gradient: bool       # renormalised grad rho, for the delta-SPH term
     inverse_density_gradient: bool   # ... corrected with M^-1 itself where det M allows
+    dynamic_density_gradient: bool   # ... of the density less the frame's uniform hydrostatic part
     turbulence: bool             # RANS eddy viscosity (Eq. 20-24)
     laminar_viscosity: bool      # Eq. (6) second term, off for an inviscid fluid
     density_diffusion: bool      # delta-SPH
@@ -48,7 +49,7 @@ class TermSet:
         f = case.features
         coupled = f.boundary == "coupled"
         dissipates = f.artificial_viscosity > 0 or f.riemann_limiter > 0   # the terms that act on a velocity jump
-        renormalised = f.density_diffusion > 0 and f.density_diffusion_form == "renormalised"
+        renormalised = f.density_diffusion > 0 and f.density_diffusion_form in ("renormalised", "dynamic")
         return cls(
             ghost_layers=coupled,
             mls_walls=f.interpolation == "mls",
@@ -61,6 +62,7 @@ class TermSet:
 
             density_gradient=renormalised,
             inverse_density_gradient=renormalised and f.density_gradient_correction == "inverse",
+            dynamic_density_gradient=renormalised and f.density_diffusion_form == "dynamic",
             turbulence=f.turbulence,
             laminar_viscosity=case.fluid.viscosity > 0,
             density_diffusion=f.density_diffusion > 0,

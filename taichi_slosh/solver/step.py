@@ -141,7 +141,8 @@ class Solver:
         self.walls = CoupledWalls(case, layout, self.wall_grid.bin_static(layout.position, loader), self.fluid,
                                   self.terms, self.kernel, sound_speed, tuple(float(v) for v in case.motion.centre), loader)
         self.pairs = Neighbours(self.fluid, self.fluid_grid, self.walls, self.wall_grid, self.kernel, n.dx, self.skin)
-        self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.kernel, self.status)
+        self.corrections = GradientCorrection(case, self.fluid, self.walls, self.terms, self.kernel, self.status,
+                                              sound_speed)
         self.shepard = ShepardFilter(self.fluid, self.walls, self.kernel)
         self.edge_summation = EdgeSummation(case, self.fluid, self.walls, self.kernel, n.dx) if self.terms.edge_summation else None
         self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, self.kernel, sound_speed)
@@ -373,7 +374,7 @@ class Solver:
         removes the hydrostatic and linear jump, and one step's lag changes it by O(dt)."""
         frame = args.frame
         if ti.static(self.terms.gradients):
-            s = FirstPassState(gradient=self.corrections.begin(i), continuity=self.rates.continuity_begin(i, frame, args.dt))
+            s = FirstPassState(gradient=self.corrections.begin(i, frame), continuity=self.rates.continuity_begin(i, frame, args.dt))
             self.pairs.each_recording(i, self.first_pass, s, args.relist)
             self.corrections.finish(i, s.gradient)
             self.rates.continuity_finish(i, s.continuity)
