@@ -214,6 +214,10 @@ class Features:
                                        # acoustic ringing reaches the wall pressures (benchmarks.md, sixth, seventh round)
     hyperviscosity: float = 0.01       # beta: a = -nu4 lap(lap v), nu4 = beta h^3 c, on fluid pairs; damps particle
                                        # noise as (k h)^4, so a wave (k h << 1) barely feels it; 0: off
+    filter_gradient_correction: str = "blended"  # the correction of grad v in the filter's linear part, which it
+                                       # leaves alone: "blended" (the reverse KGC's L, short by about a fifth at the
+                                       # surface, where the filter then damps the wave) | "inverse" (M^-1 of the
+                                       # fluid's own support wherever det M > kgc_min_det)
     riemann_limiter: float = 0.0       # eta of the low-dissipation Riemann limiter (Zhang, Hu & Adams 2017, about 3); 0: off
     bulk_viscosity: float = 1.5        # beta: the momentum sees p + zeta drho/dt, zeta = beta h c, a bulk viscosity that
                                        # damps compression only: the fill's acoustic modes, which the artificial c of
@@ -241,11 +245,11 @@ class Features:
 SCHEME_SWITCHES = ("kernel", "boundary", "continuity_walls", "midpoint_continuity", "density_correction_interval",
                    "kgc", "reverse_kgc", "turbulence", "density_diffusion", "density_diffusion_form",
                    "density_gradient_correction", "artificial_viscosity",
-                   "hyperviscosity", "wall_dissipation", "bulk_viscosity", "edge_summation")
+                   "hyperviscosity", "filter_gradient_correction", "wall_dissipation", "bulk_viscosity", "edge_summation")
 _PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", midpoint_continuity=False,
                     reverse_kgc=False, density_diffusion_form="hydrostatic", density_gradient_correction="blended",
                     wall_dissipation="full", bulk_viscosity=0.0,
-                    hyperviscosity=0.0, edge_summation=0.0)
+                    hyperviscosity=0.0, filter_gradient_correction="blended", edge_summation=0.0)
 PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
     # a continuity that is the rate of sum_j m_j W_ij (walls at rest), the renormalised
@@ -262,7 +266,7 @@ PRESETS: dict[str, dict[str, Any]] = {
                        density_correction_interval=0,
                        kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                        density_diffusion_form="renormalised", density_gradient_correction="blended",
-                       artificial_viscosity=0.0, hyperviscosity=0.01,
+                       artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
                        wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.005),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
@@ -271,7 +275,7 @@ PRESETS: dict[str, dict[str, Any]] = {
                             midpoint_continuity=False, density_correction_interval=0,
                             kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", density_gradient_correction="blended",
-                            artificial_viscosity=0.0, hyperviscosity=0.01,
+                            artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
                             wall_dissipation="full", bulk_viscosity=0.0, edge_summation=0.0),
     # the paper's baseline: simple repulsive boundary, no corrections, no turbulence
     "traditional": dict(_PAPER_WALLS, boundary="repulsive", density_correction_interval=0, kgc=False,
@@ -802,6 +806,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
            f"features.density_diffusion_form: must be hydrostatic, renormalised or dynamic, got {f.density_diffusion_form!r}")
     _check(f.density_gradient_correction in ("inverse", "blended"),
            f"features.density_gradient_correction: must be inverse or blended, got {f.density_gradient_correction!r}")
+    _check(f.filter_gradient_correction in ("inverse", "blended"),
+           f"features.filter_gradient_correction: must be inverse or blended, got {f.filter_gradient_correction!r}")
     _fraction_range(f.smagorinsky, "features.smagorinsky", 0.0, 1.0)
     _fraction_range(f.isotropic_coefficient, "features.isotropic_coefficient", 0.0, 1.0)
     _fraction_range(f.density_diffusion, "features.density_diffusion", 0.0, 1.0)

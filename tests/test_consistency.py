@@ -336,6 +336,28 @@ def test_hyperviscosity_leaves_a_linear_flow_alone_and_damps_noise_as_k_to_the_f
     assert 0 <= wave_rate < 1e-3 * noise_rate
 
 
+@pytest.mark.parametrize("correction", ["inverse", "blended"])
+def test_the_filter_leaves_a_linear_flow_alone_at_the_surface(correction):
+    # the filter's linear part corrected by M^-1 of the fluid's own support is exact on a
+    # truncated support too (measured 2e-15 of nu4 |grad v| / h^3 in the top 2h); the blended L
+    # reads part of the surface's gradient as noise (0.51), and the filter damps it there: a
+    # wave's energy (benchmarks.md, "Twentieth round")
+    sim = _still_lattice(artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction=correction)
+    x = _by_particle(sim, sim.solver.fluid.x)
+    rest = _acceleration_for(sim, np.zeros_like(x))
+    linear = np.column_stack([0.3 * (x[:, 1] - 0.15), 0.2 * (x[:, 0] - 0.3)])
+    a = _acceleration_for(sim, linear) - rest
+    h, L = sim.solver.h, sim.case.tank.length
+    surface = (x[:, 1] > x[:, 1].max() - 2 * h) & (x[:, 0] > 4.5 * h) & (x[:, 0] < L - 4.5 * h)
+    assert surface.sum() > 10
+    scale = 0.01 * sim.sound_speed * 0.3   # nu4 |grad v| / h^3
+    worst = np.abs(a[surface]).max() / scale
+    if correction == "inverse":
+        assert worst < 1e-9
+    else:
+        assert worst > 1e-2
+
+
 @pytest.mark.parametrize("preset, t_end, bound", [("consistent", 10.0, 1e-3), ("low_dissipation", 3.0, 4e-3)])
 def test_the_noise_filter_keeps_the_still_tank_still(preset, t_end, bound):
     # the reverse KGC's particle noise grows on a still tank; alpha = 0.05 (the default of the

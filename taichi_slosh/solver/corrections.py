@@ -91,15 +91,17 @@ class GradientCorrection:
         return L
 
     @ti.func
-    def density_gradient_matrix(self, M, L):
-        """The correction of the diffusion's grad rho: M^-1 itself wherever det M > kgc_min_det
-        (the renormalisation of Antuono et al. 2010), L below. The blended L reads a truncated
-        support's hydrostatic gradient short (by about a fifth at det M = 0.5), so psi_ij of a
-        pair with a surface particle is not zero at rest, and the diffusion moves density out of
-        the rows under the surface: their sums stood 1.9% above their densities after 10 s of
-        surge_t13 (99th percentile, n = 20; 1.3% with the inverse; benchmarks.md, "Nineteenth round")."""
+    def linear_part_matrix(self, M, L, inverse: ti.template()):
+        """The correction of a gradient whose linear part a term takes out (the diffusion's grad
+        rho, the filter's grad v): with `inverse`, M^-1 itself wherever det M > kgc_min_det (the
+        renormalisation of Antuono et al. 2010), L below. The blended L reads a truncated
+        support's gradient short (by about a fifth at det M = 0.5). In the diffusion, psi_ij of a
+        pair with a surface particle is then not zero at rest, and density moves out of the rows
+        under the surface: their sums stood 1.9% above their densities after 10 s of surge_t13
+        (99th percentile, n = 20; 1.3% with the inverse; benchmarks.md, "Nineteenth round"). In
+        the filter, a fifth of a wave's gradient at the surface counts as noise ("Twentieth round")."""
         G = L
-        if ti.static(self.terms.inverse_density_gradient):
+        if ti.static(inverse):
             if M.determinant() > self.min_det:
                 G = M.inverse()
         return G
@@ -137,12 +139,13 @@ class GradientCorrection:
         if ti.static(self.terms.kgc):
             fl.support_sum[i] = s.support
         if ti.static(self.terms.density_gradient):
-            fl.grad_rho[i] = self.density_gradient_matrix(s.M, L) @ s.D
+            fl.grad_rho[i] = self.linear_part_matrix(s.M, L, self.terms.inverse_density_gradient) @ s.D
         if ti.static(self.terms.hyperviscosity):
             # of v_ij less G x_ij, its linear part: a linear field (a wave, locally) leaves nothing,
             # particle noise all of its Laplacian. Without this, nu_num of the free mode at n = 24
             # was 9.7e-4 against 6.3e-4 (hyperviscosity 0.02)
-            grad_v = s.fluid_G @ self.blended_inverse(s.fluid_M).transpose()
+            grad_v = s.fluid_G @ self.linear_part_matrix(s.fluid_M, self.blended_inverse(s.fluid_M),
+                                                         self.terms.inverse_filter_gradient).transpose()
             fl.laplacian_v[i] = s.laplacian_v - grad_v @ s.laplacian_x
         if ti.static(self.terms.reconstructed_jump):
             fl.grad_v[i] = s.G @ L.transpose()

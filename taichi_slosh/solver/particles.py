@@ -29,6 +29,7 @@ class TermSet:
     density_gradient: bool       # renormalised grad rho, for the delta-SPH term
     inverse_density_gradient: bool   # ... corrected with M^-1 itself where det M allows
     dynamic_density_gradient: bool   # ... of the density less the frame's uniform hydrostatic part
+    inverse_filter_gradient: bool    # the hyperviscosity's linear part from M^-1 where det M allows
     turbulence: bool             # RANS eddy viscosity (Eq. 20-24)
     laminar_viscosity: bool      # Eq. (6) second term, off for an inviscid fluid
     density_diffusion: bool      # delta-SPH
@@ -63,6 +64,7 @@ class TermSet:
             density_gradient=renormalised,
             inverse_density_gradient=renormalised and f.density_gradient_correction == "inverse",
             dynamic_density_gradient=renormalised and f.density_diffusion_form == "dynamic",
+            inverse_filter_gradient=f.hyperviscosity > 0 and f.filter_gradient_correction == "inverse",
             turbulence=f.turbulence,
             laminar_viscosity=case.fluid.viscosity > 0,
             density_diffusion=f.density_diffusion > 0,
