@@ -194,6 +194,8 @@ class Features:
     kgc_min_support: float = 0.95      # pressure, continuity: L_i only where sum_j V_j W_ij >= this
     reverse_kgc: bool = True           # the conservative pair -(p_i L_j + p_j L_i) (Zhang et al. 2024)
     kgc_blend: float = 0.9             # reverse KGC: L = w M^-1 + (1 - w) I, w = det M / (det M + max(a - det M, 0))
+    ghost_correction: str = "same"     # reverse KGC, the ghost's L_b in a wall pair: "same" (L_i) | "mirrored" (R L_i R,
+                                       # R the reflection in the wall: the ghost is the particle's mirror image)
     turbulence: bool = False           # RANS eddy viscosity, Eq. (20)-(24)
     smagorinsky: float = 0.12          # C_s of Eq. (22)
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2
@@ -243,11 +245,11 @@ class Features:
 # the switches that tell the schemes apart; every preset sets all of them, since the Features
 # defaults are the default preset's and a switch left out would follow every change to it
 SCHEME_SWITCHES = ("kernel", "boundary", "continuity_walls", "midpoint_continuity", "density_correction_interval",
-                   "kgc", "reverse_kgc", "turbulence", "density_diffusion", "density_diffusion_form",
+                   "kgc", "reverse_kgc", "ghost_correction", "turbulence", "density_diffusion", "density_diffusion_form",
                    "density_gradient_correction", "artificial_viscosity",
                    "hyperviscosity", "filter_gradient_correction", "wall_dissipation", "bulk_viscosity", "edge_summation")
 _PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", midpoint_continuity=False,
-                    reverse_kgc=False, density_diffusion_form="hydrostatic", density_gradient_correction="blended",
+                    reverse_kgc=False, ghost_correction="same", density_diffusion_form="hydrostatic", density_gradient_correction="blended",
                     wall_dissipation="full", bulk_viscosity=0.0,
                     hyperviscosity=0.0, filter_gradient_correction="blended", edge_summation=0.0)
 PRESETS: dict[str, dict[str, Any]] = {
@@ -264,7 +266,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     # density is drawn to its sum (edge_summation; compiled only into a case with a baffle)
     "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", midpoint_continuity=True,
                        density_correction_interval=0,
-                       kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
+                       kgc=False, reverse_kgc=True, ghost_correction="same", turbulence=False, density_diffusion=0.1,
                        density_diffusion_form="renormalised", density_gradient_correction="blended",
                        artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
                        wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.005),
@@ -273,7 +275,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
     "low_dissipation": dict(kernel="cubic_spline", boundary="coupled", continuity_walls="at_rest",
                             midpoint_continuity=False, density_correction_interval=0,
-                            kgc=False, reverse_kgc=True, turbulence=False, density_diffusion=0.1,
+                            kgc=False, reverse_kgc=True, ghost_correction="same", turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", density_gradient_correction="blended",
                             artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
                             wall_dissipation="full", bulk_viscosity=0.0, edge_summation=0.0),
@@ -806,6 +808,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
            f"features.density_diffusion_form: must be hydrostatic, renormalised or dynamic, got {f.density_diffusion_form!r}")
     _check(f.density_gradient_correction in ("inverse", "blended"),
            f"features.density_gradient_correction: must be inverse or blended, got {f.density_gradient_correction!r}")
+    _check(f.ghost_correction in ("same", "mirrored"),
+           f"features.ghost_correction: must be same or mirrored, got {f.ghost_correction!r}")
     _check(f.filter_gradient_correction in ("inverse", "blended"),
            f"features.filter_gradient_correction: must be inverse or blended, got {f.filter_gradient_correction!r}")
     _fraction_range(f.smagorinsky, "features.smagorinsky", 0.0, 1.0)

@@ -24,6 +24,7 @@ class TermSet:
     density_correction: bool     # Shepard re-normalisation (Eq. 10-11)
     kgc: bool                    # kernel gradient correction (Eq. 16-17), L_i in pressure and continuity
     reverse_kgc: bool            # the conservative pressure pair (p_i L_j + p_j L_i)
+    mirrored_ghost_correction: bool  # ... with a ghost's L_b the mirror image of L_i
     continuity_walls_at_rest: bool   # the wall's own velocity in the continuity, not Eq. (30)'s
     midpoint_continuity: bool    # the continuity's rate at the step's midpoint (terms.midpoint_continuity)
     density_gradient: bool       # renormalised grad rho, for the delta-SPH term
@@ -58,6 +59,7 @@ class TermSet:
             density_correction=f.density_correction_interval > 0,
             kgc=f.kgc,
             reverse_kgc=f.reverse_kgc,
+            mirrored_ghost_correction=f.reverse_kgc and coupled and f.ghost_correction == "mirrored",
             continuity_walls_at_rest=f.continuity_walls == "at_rest",
             midpoint_continuity=f.midpoint_continuity,
 

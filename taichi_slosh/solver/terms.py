@@ -93,6 +93,14 @@ def riemann_dissipation(m_j, eta, c, rho_i, inverse_rho_i, rho_j, inverse_rho_j,
 
 
 @ti.func
+def mirrored(L, n):
+    """R L R with R = I - 2 n n^T, the reflection in the plane of unit normal n: the correction
+    matrix of a particle's mirror image."""
+    R = ti.Matrix.identity(float, DIM) - 2.0 * n.outer_product(n)
+    return R @ L @ R
+
+
+@ti.func
 def density_diffusion(delta, h, c, V_j, rho_i, rho_j, hydrostatic_jump, x_ij, grad_w, softened):
     """delta-SPH (Molteni & Colagrossi 2009) on the dynamic density, 2 delta h c psi
     (-x_ij.grad W) / (r^2 + 0.01 h^2) V_j: the hydrostatic difference rho0 g.(x_j - x_i)/c^2 is
