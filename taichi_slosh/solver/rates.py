@@ -201,10 +201,9 @@ class _Continuity(_RateTask):
             jump = 0.0   # rho_j - rho_i of the smooth field, taken out of the diffusion
             if ti.static(rt.terms.density_gradient):
                 jump = -0.5 * (s.grad_rho + fl.grad_rho_previous[j]).dot(x_ij)
-                if ti.static(rt.terms.dynamic_density_gradient):
-                    jump += rt.rho0 * s.gravity.dot(-x_ij) / rt.c2   # grad rho is that of rho less this
-            else:
-                jump = rt.rho0 * s.gravity.dot(-x_ij) / rt.c2
+            if ti.static(rt.terms.dynamic_density_gradient or not rt.terms.density_gradient):
+                # the hydrostatic part; in the dynamic form grad rho is that of rho less it
+                jump += rt.rho0 * s.gravity.dot(-x_ij) / rt.c2
             s.drho += physics.density_diffusion(rt.delta, rt.h, rt.c, fl.step_volume(j), s.rho, rho_j, jump, x_ij,
                                                 grad_w, softened)
 
