@@ -1,4 +1,4 @@
-# the ghost pairs' work along the side walls on the free-mode wave: sum_i m_i v_i,y a_ghost,y over
+# (run on a tree with wall_work.diff applied) the ghost pairs' work along the side walls on the free-mode wave: sum_i m_i v_i,y a_ghost,y over
 # particles within 3 dx of a side wall (an exact free-slip wall: zero), and the normal part's, per mean kinetic energy
 import sys, json; sys.path.insert(0, sys.argv[1]); sys.path.insert(0, sys.argv[1] + "/tools")
 import numpy as np, taichi_slosh as ts
