@@ -112,12 +112,15 @@ def test_renormalised_density_diffusion_vanishes_on_a_linear_density(form):
         assert worst > 1e-3      # only the hydrostatic part is taken out
 
 
-@pytest.mark.parametrize("settings, times_hydrostatic, exact", [
-    ({"density_gradient_correction": "inverse"}, 3.0, True),
-    ({"density_gradient_correction": "blended"}, 3.0, False),
-    ({"density_diffusion_form": "dynamic"}, 1.0, True),
-    ({"density_diffusion_form": "renormalised"}, 1.0, False)])
-def test_the_diffusion_leaves_a_linear_density_alone_at_the_surface(settings, times_hydrostatic, exact):
+@pytest.mark.parametrize("settings, times_hydrostatic, beside_walls, exact_within", [
+    ({"density_gradient_correction": "inverse"}, 3.0, False, 1e-9),
+    ({"density_gradient_correction": "blended"}, 3.0, False, None),
+    ({"density_diffusion_form": "dynamic"}, 1.0, False, 1e-9),
+    ({"density_diffusion_form": "renormalised"}, 1.0, False, None),
+    ({"density_diffusion_form": "dynamic"}, 1.0, True, 1e-3),
+    ({"density_diffusion_form": "renormalised"}, 1.0, True, None)])
+def test_the_diffusion_leaves_a_linear_density_alone_at_the_surface(settings, times_hydrostatic, beside_walls,
+                                                                   exact_within):
     # psi_ij with grad rho corrected by M^-1 is exact for a linear density on a truncated support
     # too (measured 8e-14 of the scale in the top 2h); the reverse KGC's blended L, the default's,
     # reads the surface rows' gradient short (0.18), and the diffusion takes density out of the
@@ -125,19 +128,20 @@ def test_the_diffusion_leaves_a_linear_density_alone_at_the_surface(settings, ti
     # their densities after 10 s of surge_t13). The dynamic form takes the frame's hydrostatic
     # rho0 g.x_ji / c^2 out of psi_ij exactly and renormalises what is left, so a still tank's
     # density is no source at the surface whatever L reads there (5e-13; "Twentieth round").
-    # Beside a wall the ghosts above the fill read p = 0, not the linear field's negative
-    # pressure, so the top rows there are left out (0.06 with the dynamic form)
+    # Beside a wall (the top rows within 4.5 h of a side) its grad rho reads the ghosts above the
+    # fill before their clip to p >= 0, on the fluid's linear field: 4e-5, what is left being the
+    # Adami term's rho_j g.x_bj against rho0's; 0.064 with the clipped value ("Twenty-third round")
     case = hydrostatic_case(preset="consistent", dx=0.015, t_end=0.01, **settings)
     sim = ts.Simulation(case)
     drho = _rates_on_a_linear_density(sim, times_hydrostatic)
     x = sim.solver.fluid.x.to_numpy()
-    top = x[:, 1].max()
-    L = sim.case.tank.length
-    surface = (x[:, 1] > top - 2 * sim.solver.h) & (x[:, 0] > 4.5 * sim.solver.h) & (x[:, 0] < L - 4.5 * sim.solver.h)
-    assert surface.sum() > 20
-    worst = np.abs(drho[surface]).max()
-    if exact:
-        assert worst < 1e-9
+    h, L = sim.solver.h, sim.case.tank.length
+    inside = (x[:, 0] > 4.5 * h) & (x[:, 0] < L - 4.5 * h)
+    top_rows = (x[:, 1] > x[:, 1].max() - 2 * h) & (~inside if beside_walls else inside)
+    assert top_rows.sum() > 20
+    worst = np.abs(drho[top_rows]).max()
+    if exact_within is not None:
+        assert worst < exact_within
     else:
         assert worst > 1e-2
 

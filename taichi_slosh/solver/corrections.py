@@ -77,7 +77,11 @@ class GradientCorrection:
 
     @ti.func
     def virtual_gradient(self, i, b, x_ib, r2, gw, softened, s: ti.template()):
-        self._add(s, self.walls.step_volume(b), x_ib, r2, gw, self.walls.v[b], self.walls.rho[b], False)
+        w = self.walls
+        rho_b = w.rho[b]
+        if ti.static(self.terms.dynamic_density_gradient):
+            rho_b = w.linear_rho[b]
+        self._add(s, w.step_volume(b), x_ib, r2, gw, w.v[b], rho_b, False)
 
     @ti.func
     def blended_inverse(self, M):

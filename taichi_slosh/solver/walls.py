@@ -186,6 +186,11 @@ class CoupledWalls:
         self.v = ti.Vector.field(DIM, float, m)
         self.p = ti.field(float, m)
         self.wet = ti.field(float, m)   # Shepard sum of a repulsive particle's fluid neighbours
+        if terms.dynamic_density_gradient:
+            # the density before the clip to p >= 0: the dynamic diffusion's grad rho reads the
+            # ghosts above the fill on the fluid's linear field, not at rest
+            self.linear_rho = ti.field(float, m)
+            loader.fill(self.linear_rho, self.rho0)
         for field, values in ((self.x, layout.position), (self.normal, layout.normal), (self.depth, layout.depth),
                               (self.reach, layout.reach), (self.kind, layout.kind), (self.mass, layout.mass)):
             loader.put(field, values[order])
@@ -315,12 +320,16 @@ class CoupledWalls:
                 p = physics.gauge_pressure(scalar, self.rho0, self.c2)
             # a wall pushes, it does not pull: with suction, a film running up a wall is drawn
             # through the gaps of the repulsive row (measured in the pitch case)
+            if ti.static(self.terms.dynamic_density_gradient):
+                self.linear_rho[b] = physics.density_of_pressure(p, self.rho0, self.c2)
             p = ti.max(p, 0.0)
             self.rho[b] = physics.density_of_pressure(p, self.rho0, self.c2)
             self.p[b] = p
             self.v[b] = -ti.Vector([value[1], value[2]])  # no-slip, walls at rest (30)
         else:  # no fluid near: the rest state
             self.rho[b] = self.rho0
+            if ti.static(self.terms.dynamic_density_gradient):
+                self.linear_rho[b] = self.rho0
             self.p[b] = 0.0
             self.v[b] = ti.Vector.zero(float, DIM)
         self.inverse_rho[b] = 1.0 / self.rho[b]
@@ -380,6 +389,8 @@ class _FluidOnWall:
         w = self.walls
         if w.kind[j] == REPULSIVE and w.normal[j].dot(w.normal[b]) > 0.0 and w.wet[j] > 0.0:
             rho_j = w.rho[j]
+            if ti.static(w.terms.dynamic_density_gradient):
+                rho_j = w.linear_rho[j]   # the ghost continues the fluid's linear field too
             wv = w.kernel.value(ti.sqrt(r2)) * w.mass[j] / rho_j
             # repulsive velocities are mirrored; un-mirror before using them
             w.accumulate(sums, wv, -x_bj, w.carried(rho_j, x_bj, sums.body_force), -w.v[j])
