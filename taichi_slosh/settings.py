@@ -195,7 +195,9 @@ class Features:
     reverse_kgc: bool = True           # the conservative pair -(p_i L_j + p_j L_i) (Zhang et al. 2024)
     kgc_blend: float = 0.9             # reverse KGC: L = w M^-1 + (1 - w) I, w = det M / (det M + max(a - det M, 0))
     ghost_correction: str = "same"     # reverse KGC, the ghost's L_b in a wall pair: "same" (L_i) | "mirrored" (R L_i R,
-                                       # R the reflection in the wall: the ghost is the particle's mirror image)
+                                       # R the reflection in the wall: the ghost is the particle's mirror image) |
+                                       # "carried" (the Shepard mean of the fluid's L around the ghost, as it carries
+                                       # p and v) | "carried_mirrored" (its mirror image)
     turbulence: bool = False           # RANS eddy viscosity, Eq. (20)-(24)
     smagorinsky: float = 0.12          # C_s of Eq. (22)
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2
@@ -808,8 +810,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
            f"features.density_diffusion_form: must be hydrostatic, renormalised or dynamic, got {f.density_diffusion_form!r}")
     _check(f.density_gradient_correction in ("inverse", "blended"),
            f"features.density_gradient_correction: must be inverse or blended, got {f.density_gradient_correction!r}")
-    _check(f.ghost_correction in ("same", "mirrored"),
-           f"features.ghost_correction: must be same or mirrored, got {f.ghost_correction!r}")
+    _check(f.ghost_correction in ("same", "mirrored", "carried", "carried_mirrored"),
+           f"features.ghost_correction: must be same, mirrored, carried or carried_mirrored, got {f.ghost_correction!r}")
     _check(f.filter_gradient_correction in ("inverse", "blended"),
            f"features.filter_gradient_correction: must be inverse or blended, got {f.filter_gradient_correction!r}")
     _fraction_range(f.smagorinsky, "features.smagorinsky", 0.0, 1.0)

@@ -362,12 +362,13 @@ def test_the_filter_leaves_a_linear_flow_alone_at_the_surface(correction):
         assert worst > 1e-2
 
 
-@pytest.mark.parametrize("ghost_correction", ["mirrored", "same"])
-def test_a_mirrored_ghost_correction_keeps_the_wall_columns_from_sliding(ghost_correction):
+@pytest.mark.parametrize("ghost_correction", ["mirrored", "carried", "same"])
+def test_the_ghost_correction_keeps_the_wall_columns_from_sliding(ghost_correction):
     # with L_b = L_i a shear part of L_i turns the ghosts' wall-normal push into a force along the
     # wall: the columns beside the side walls of a still tank slide (measured: their mean vertical
-    # speed over the second before 2 s is 1.8e-3 sqrt(g H), 4.8e-4 with R L_i R; but the waves'
-    # damping rises 1.6-3.6 times with it, benchmarks.md, "Twenty-second round")
+    # speed over the second before 2 s is 1.8e-3 sqrt(g H), 4.8e-4 with R L_i R, 6.8e-4 with the
+    # fluid's L carried onto the ghost; the mirror damps the waves 1.6-3.6 times more, at any
+    # resolution, the carried L does not: benchmarks.md, "Twenty-second" and "Twenty-third round")
     case = hydrostatic_case(preset="consistent", dx=0.03, t_end=2.0, ghost_correction=ghost_correction)
     sim = ts.Simulation(case)
     sim.advance_to(1.0)
@@ -378,7 +379,7 @@ def test_a_mirrored_ghost_correction_keeps_the_wall_columns_from_sliding(ghost_c
         beside = np.minimum(x[:, 0], case.tank.length - x[:, 0]) < case.numerics.dx
         speeds.append(v[beside, 1].mean())
     slide = abs(np.mean(speeds)) / np.sqrt(9.81 * 0.3)
-    if ghost_correction == "mirrored":
+    if ghost_correction != "same":
         assert slide < 1e-3
     else:
         assert slide > 1e-3

@@ -25,6 +25,7 @@ class TermSet:
     kgc: bool                    # kernel gradient correction (Eq. 16-17), L_i in pressure and continuity
     reverse_kgc: bool            # the conservative pressure pair (p_i L_j + p_j L_i)
     mirrored_ghost_correction: bool  # ... with a ghost's L_b the mirror image of L_i
+    carried_ghost_correction: bool   # ... or the Shepard mean of the fluid's L around the ghost (its mirror with the above)
     continuity_walls_at_rest: bool   # the wall's own velocity in the continuity, not Eq. (30)'s
     midpoint_continuity: bool    # the continuity's rate at the step's midpoint (terms.midpoint_continuity)
     density_gradient: bool       # renormalised grad rho, for the delta-SPH term
@@ -59,7 +60,8 @@ class TermSet:
             density_correction=f.density_correction_interval > 0,
             kgc=f.kgc,
             reverse_kgc=f.reverse_kgc,
-            mirrored_ghost_correction=f.reverse_kgc and coupled and f.ghost_correction == "mirrored",
+            mirrored_ghost_correction=f.reverse_kgc and coupled and f.ghost_correction in ("mirrored", "carried_mirrored"),
+            carried_ghost_correction=f.reverse_kgc and coupled and f.ghost_correction in ("carried", "carried_mirrored"),
             continuity_walls_at_rest=f.continuity_walls == "at_rest",
             midpoint_continuity=f.midpoint_continuity,
 

@@ -256,7 +256,9 @@ class _Momentum(_RateTask):
         # ... and its correction: L_b = L_i (an identity there would leave p_i (L_i - I) sum grad W),
         # or its mirror image R L_i R: with L_b = L_i, a shear part of L_i turns the ghosts' large
         # wall-normal push into a force along the wall, which slid the columns beside the side
-        # walls of a still tank (docs/benchmarks.md, "Twenty-second round")
+        # walls of a still tank (docs/benchmarks.md, "Twenty-second round"); but the mirror's
+        # departure from L_i, p_i (L_b - L_i) sum_b V_b grad W, damps waves at any resolution
+        # ("Twenty-third round"). Or the fluid's own L around the ghost, carried as its p and v are.
         jump = s.v - w.v[b]
         if ti.static(rt.terms.wall_normal_jump):
             # Eq. (30)'s no-slip image doubles the tangential velocity into the jump, and alpha
@@ -271,7 +273,9 @@ class _Momentum(_RateTask):
             jump += 2.0 * (w.v[b] - w.v[b].dot(n) * n)
         rho_b = w.rho[b]
         L_b = s.L
-        if ti.static(rt.terms.mirrored_ghost_correction):
+        if ti.static(rt.terms.carried_ghost_correction):
+            L_b = w.L[b]
+        elif ti.static(rt.terms.mirrored_ghost_correction):
             L_b = physics.mirrored(s.L, w.normal[b])
         s.acc += rt.pair_acceleration(s, x_ib, r2, grad_w, w.v[b], jump, rho_b, w.inverse_rho[b], w.p[b], w.mass[b],
                                       s.R, L_b, rt.viscous_reciprocal(s.rho, rho_b, r2, False))

@@ -155,6 +155,7 @@ WallSums = struct(
     body_force=vector(DIM),    # at the virtual particle, for the Adami term
     low=float, high=float,     # MLS: the range of the scalar seen, for its bound
     bulk=ti.i32,               # whether the fluid's bulk-viscous pressure is carried
+    L=matrix(DIM, DIM), L_weight=float,   # the fluid's correction matrix around b (ghost_correction=carried)
 )
 
 
@@ -186,6 +187,8 @@ class CoupledWalls:
         self.v = ti.Vector.field(DIM, float, m)
         self.p = ti.field(float, m)
         self.wet = ti.field(float, m)   # Shepard sum of a repulsive particle's fluid neighbours
+        if terms.carried_ghost_correction:   # the reverse KGC's L_b: the fluid's L around b
+            self.L = ti.Matrix.field(DIM, DIM, float, m)
         if terms.dynamic_density_gradient:
             # the density before the clip to p >= 0: the dynamic diffusion's grad rho reads the
             # ghosts above the fill on the fluid's linear field, not at rest
@@ -286,7 +289,8 @@ class CoupledWalls:
         xb = self.x[b]
         task = self._on_wall
         sums = WallSums(moment=ti.Matrix.zero(float, 3, 3), rhs=ti.Matrix.zero(float, 3, 3),
-                        body_force=frame.gravity, low=1e300, high=-1e300, bulk=for_momentum)
+                        body_force=frame.gravity, low=1e300, high=-1e300, bulk=for_momentum,
+                        L=ti.Matrix.zero(float, DIM, DIM), L_weight=0.0)
         if ti.static(self.terms.rotation):
             sums.body_force = rotating_frame_acceleration(xb, ti.Vector.zero(float, DIM),
                                                           ti.Vector(self.centre), frame)
@@ -295,6 +299,14 @@ class CoupledWalls:
             pairs.each_virtual(b, xb, task, sums, False)
         else:
             self.wet[b] = sums.moment[0, 0]
+        if ti.static(self.terms.carried_ghost_correction):
+            if for_momentum:
+                L = ti.Matrix.identity(float, DIM)
+                if sums.L_weight > 1e-6:
+                    L = sums.L / sums.L_weight
+                if ti.static(self.terms.mirrored_ghost_correction):
+                    L = physics.mirrored(L, self.normal[b])
+                self.L[b] = L
         value = ti.Vector([0.0, 0.0, 0.0])
         if sums.moment[0, 0] > 1e-6:
             value = ti.Vector([sums.rhs[0, 0], sums.rhs[0, 1], sums.rhs[0, 2]]) / sums.moment[0, 0]   # Shepard
@@ -383,6 +395,9 @@ class _FluidOnWall:
                         bulk /= w.c2   # the density that carries that pressure
                     scalar += bulk
             w.accumulate(sums, wv, -x_bj, scalar, fl.v[j])
+            if ti.static(w.terms.carried_ghost_correction):
+                sums.L += wv * fl.L[j]
+                sums.L_weight += wv
 
     @ti.func
     def virtual(self, b, j, x_bj, r2, sums: ti.template()):
