@@ -194,7 +194,7 @@ class Features:
     kgc_min_support: float = 0.95      # pressure, continuity: L_i only where sum_j V_j W_ij >= this
     reverse_kgc: bool = True           # the conservative pair -(p_i L_j + p_j L_i) (Zhang et al. 2024)
     kgc_blend: float = 0.9             # reverse KGC: L = w M^-1 + (1 - w) I, w = det M / (det M + max(a - det M, 0))
-    ghost_correction: str = "same"     # reverse KGC, the ghost's L_b in a wall pair: "same" (L_i) | "mirrored" (R L_i R,
+    ghost_correction: str = "carried"  # reverse KGC, the ghost's L_b in a wall pair: "same" (L_i) | "mirrored" (R L_i R,
                                        # R the reflection in the wall: the ghost is the particle's mirror image) |
                                        # "carried" (the Shepard mean of the fluid's L around the ghost, as it carries
                                        # p and v) | "carried_mirrored" (its mirror image)
@@ -202,7 +202,7 @@ class Features:
     smagorinsky: float = 0.12          # C_s of Eq. (22)
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2
     density_diffusion: float = 0.1     # delta of the delta-SPH term; 0: off
-    density_diffusion_form: str = "renormalised"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
+    density_diffusion_form: str = "dynamic"  # what psi subtracts: "renormalised" (grad rho) | "hydrostatic" (rho0 g.x / c^2)
                                        # | "dynamic" (both: the frame's rho0 g.x / c^2 exactly, and the renormalised grad of
                                        # what is left, so the hydrostatic part is exact where L reads short, at the surface)
     density_gradient_correction: str = "blended"  # that grad rho's correction: "blended" (the reverse KGC's L, which
@@ -256,8 +256,12 @@ _PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls=
                     hyperviscosity=0.0, filter_gradient_correction="blended", edge_summation=0.0)
 PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
-    # a continuity that is the rate of sum_j m_j W_ij (walls at rest), the renormalised
-    # delta-SPH term (docs/benchmarks.md, "A consistent default"); the Wendland kernel at
+    # with the ghosts' L_b carried from the fluid beside them as their p and v are, so that
+    # the columns beside the walls do not slide ("Twenty-third round"), a continuity that is the
+    # rate of sum_j m_j W_ij (walls at rest), the delta-SPH term on the density less the frame's
+    # hydrostatic part, renormalised, so that a still density is no source at the surface and
+    # the volumes stay tied to the spacing under it (docs/benchmarks.md, "A consistent default",
+    # "Twentieth" and "Twenty-third round"); the Wendland kernel at
     # h = 1.4 dx, which keeps the lattice in order ("Eleventh" and "Fourteenth round"); against the particle
     # noise the correction alone lets grow, a (k h)^4 filter (hyperviscosity), which a wave
     # barely feels, instead of Monaghan's alpha, and a bulk viscosity for the fill's acoustic
@@ -268,8 +272,8 @@ PRESETS: dict[str, dict[str, Any]] = {
     # density is drawn to its sum (edge_summation; compiled only into a case with a baffle)
     "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", midpoint_continuity=True,
                        density_correction_interval=0,
-                       kgc=False, reverse_kgc=True, ghost_correction="same", turbulence=False, density_diffusion=0.1,
-                       density_diffusion_form="renormalised", density_gradient_correction="blended",
+                       kgc=False, reverse_kgc=True, ghost_correction="carried", turbulence=False, density_diffusion=0.1,
+                       density_diffusion_form="dynamic", density_gradient_correction="blended",
                        artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
                        wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.005),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half

@@ -368,8 +368,12 @@ def test_the_ghost_correction_keeps_the_wall_columns_from_sliding(ghost_correcti
     # wall: the columns beside the side walls of a still tank slide (measured: their mean vertical
     # speed over the second before 2 s is 1.8e-3 sqrt(g H), 4.8e-4 with R L_i R, 6.8e-4 with the
     # fluid's L carried onto the ghost; the mirror damps the waves 1.6-3.6 times more, at any
-    # resolution, the carried L does not: benchmarks.md, "Twenty-second" and "Twenty-third round")
-    case = hydrostatic_case(preset="consistent", dx=0.03, t_end=2.0, ghost_correction=ghost_correction)
+    # resolution, the carried L does not: benchmarks.md, "Twenty-second" and "Twenty-third round").
+    # With the default's dynamic diffusion the slide is faster, and the carried L only slows it
+    # (1.5e-3 against 2.0e-3; 4.9e-4 with the mirror), so this compares the walls on the
+    # renormalised form, where the slide is the ghosts' alone
+    case = hydrostatic_case(preset="consistent", dx=0.03, t_end=2.0, ghost_correction=ghost_correction,
+                            density_diffusion_form="renormalised")
     sim = ts.Simulation(case)
     sim.advance_to(1.0)
     speeds = []
@@ -391,7 +395,8 @@ def test_the_noise_filter_keeps_the_still_tank_still(preset, t_end, bound):
     # eleventh round) slowed it (0.0055 sqrt(g h) after 10 s at n = 10), the (k h)^4 filter
     # holds it. 1e-3 is issue 10's bound: 8.3e-4 with the side walls' rows level with the
     # fill, 1.6e-3 with the rows laid out on the tank's height, which slid the columns beside
-    # the walls for the first 4 s (docs/benchmarks.md, "Thirteenth round")
+    # the walls for the first 4 s (docs/benchmarks.md, "Thirteenth round"). The default of the
+    # twenty-third round (the carried L_b, the dynamic diffusion) reads 8.0e-4; the one before, 3.7e-4
     case = hydrostatic_case(preset=preset, dx=0.03, t_end=t_end)
     sim = ts.Simulation(case)
     sim.run()
