@@ -396,8 +396,9 @@ class _FluidOnWall:
                     scalar += bulk
             w.accumulate(sums, wv, -x_bj, scalar, fl.v[j])
             if ti.static(w.terms.carried_ghost_correction):
-                sums.L += wv * fl.L[j]
-                sums.L_weight += wv
+                if sums.bulk:   # the update before the momentum pass, the one that keeps L_b
+                    sums.L += wv * fl.L[j]
+                    sums.L_weight += wv
 
     @ti.func
     def virtual(self, b, j, x_bj, r2, sums: ti.template()):
