@@ -154,7 +154,8 @@ WallSums = struct(
     rhs=matrix(3, 3),          # sum V W P q^T, q = (scalar, v_x, v_y)
     body_force=vector(DIM),    # at the virtual particle, for the Adami term
     low=float, high=float,     # MLS: the range of the scalar seen, for its bound
-    bulk=ti.i32,               # whether the fluid's bulk-viscous pressure is carried
+    for_momentum=ti.i32,       # the update before the momentum pass: it carries the fluid's bulk-viscous
+                               # pressure and keeps the carried L_b
     L=matrix(DIM, DIM), L_weight=float,   # the fluid's correction matrix around b (ghost_correction=carried)
 )
 
@@ -289,7 +290,7 @@ class CoupledWalls:
         xb = self.x[b]
         task = self._on_wall
         sums = WallSums(moment=ti.Matrix.zero(float, 3, 3), rhs=ti.Matrix.zero(float, 3, 3),
-                        body_force=frame.gravity, low=1e300, high=-1e300, bulk=for_momentum,
+                        body_force=frame.gravity, low=1e300, high=-1e300, for_momentum=for_momentum,
                         L=ti.Matrix.zero(float, DIM, DIM), L_weight=0.0)
         if ti.static(self.terms.rotation):
             sums.body_force = rotating_frame_acceleration(xb, ti.Vector.zero(float, DIM),
@@ -379,7 +380,7 @@ class _FluidOnWall:
     def __init__(self, walls: CoupledWalls, fluid, zeta: float):
         self.walls = walls
         self.fluid_set = fluid
-        self.zeta = zeta   # the bulk viscosity whose pressure zeta drho/dt is carried (sums.bulk); 0: none
+        self.zeta = zeta   # the bulk viscosity whose pressure zeta drho/dt is carried (sums.for_momentum); 0: none
 
     @ti.func
     def fluid(self, b, j, x_bj, r2, sums: ti.template()):
@@ -389,14 +390,14 @@ class _FluidOnWall:
             wv = w.kernel.value(ti.sqrt(r2)) * fl.mass[j] / rho_j
             scalar = w.carried(rho_j, x_bj, sums.body_force)
             if ti.static(self.zeta > 0):
-                if sums.bulk:
+                if sums.for_momentum:
                     bulk = self.zeta * fl.drho[j]
                     if ti.static(not w.terms.wall_hydrostatic):
                         bulk /= w.c2   # the density that carries that pressure
                     scalar += bulk
             w.accumulate(sums, wv, -x_bj, scalar, fl.v[j])
             if ti.static(w.terms.carried_ghost_correction):
-                if sums.bulk:   # the update before the momentum pass, the one that keeps L_b
+                if sums.for_momentum:
                     sums.L += wv * fl.L[j]
                     sums.L_weight += wv
 
