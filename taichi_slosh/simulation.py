@@ -78,9 +78,10 @@ class Simulation:
         self._stop_by = math.inf
         self.wall_time = 0.0
         from .solver import status
-        from .solver.step import REPORT_SLOTS
-        self._report = np.zeros(REPORT_SLOTS)   # Solver.advance writes its report here
+        from .solver.step import STEP_REPORT_SLOTS
+        self._report = np.zeros(self.solver.report_slots)   # Solver.advance writes its report here
         self._status_vector = self._report[:status.SLOTS]
+        self._probe_report = self._report[STEP_REPORT_SLOTS:]
         n = self.solver.fluid.n
         self._steps_per_launch = max(1, min(self.solver.steps_per_launch, PARTICLE_STEPS_PER_LAUNCH // max(n, 1)))
         self._evaluate()                       # rates at t = 0 (compiles the kernels)
@@ -90,11 +91,13 @@ class Simulation:
         self.setup_time = time.perf_counter() - t0
 
     # ------------------------------------------------------------------ stepping
-    def _advance(self, steps: int, t_stop: float, t_end: float, dt: float = -1.0, count: bool = True) -> None:
+    def _advance(self, steps: int, t_stop: float, t_end: float, dt: float = -1.0, count: bool = True,
+                 sample: bool = False) -> None:
         """Up to `steps` steps in one launch, stopping after the first that ends at or past
         t_stop (Solver.advance); dt >= 0 fixes the first step's (refresh: 0), else each is
         the last step's bound, clipped to t_end. count: the steps are the run's (a refresh's
-        are not: no time passes, no Shepard filter)."""
+        are not: no time passes, no Shepard filter). sample: the launch samples the probes
+        as they fall due."""
         from .solver.frame import frame_at
         from .solver.status import StepStatus
         from .solver import status
@@ -104,12 +107,22 @@ class Simulation:
             if dt < 0:
                 dt = min(self.dt, t_end - self.t)
             frame = frame_at(self.case, self.t + dt)
-        self.solver.advance(steps, self.t, t_stop, t_end, dt, self.steps + 1 if count else 0, *frame, self._report)
+        sample = sample and count and self.probes is not None
+        next_sample = self._next_probe if sample else math.inf
+        self.solver.advance(steps, self.t, t_stop, t_end, dt, self.steps + 1 if count else 0, *frame, next_sample,
+                            self._report)
         done = int(self._report[status.SLOTS + 1])
+        taken = []
+        if sample:
+            self._next_probe, taken = self.probes.taken(self._probe_report)
         if count:
+            times = []
             for k in range(done):   # the same sums as the kernel's clock
                 self.t += float(self._report[status.SLOTS + 2 + k])
+                times.append(self.t)
             self.steps += done
+            for step, values in taken:
+                self._append_probes(times[step], values)
         self.status = StepStatus.from_vector(self._status_vector)
         self.dt = float(self._report[status.SLOTS])
         self._check()
@@ -147,14 +160,16 @@ class Simulation:
         n = self.case.numerics
         try:
             self._record()
+            # the launch samples the probes itself unless a listener reads the state at each sample
+            sample = not any(getattr(f, "reads_state_on_probe", True) for f in self.listeners)
             while self.t < t_end - 1e-12:
                 t_stop = t_end
-                if self.probes is not None:
+                if self.probes is not None and not sample:
                     t_stop = min(t_stop, self._next_probe)
                 if n.snapshot_interval > 0:
                     t_stop = min(t_stop, self._next_snapshot)
                 t_stop, self._stop_by = min(t_stop, self._stop_by), math.inf
-                self._advance(self._steps_per_launch, t_stop, t_end)
+                self._advance(self._steps_per_launch, t_stop, t_end, sample=sample)
                 self._record()
                 if progress is not None:
                     progress(self)
@@ -172,17 +187,20 @@ class Simulation:
     def _record(self):
         n = self.case.numerics
         if self.probes is not None and self.t >= self._next_probe - 1e-12:
-            values = self.probes.read()
-            for name, value in zip(self.probes.names, values):
-                self.series[name][0].append(self.t)
-                self.series[name][1].append(float(value))
+            # the same reckoning as a launch's (probes.ProbeSet.decide)
             self._next_probe += n.probe_interval * max(1, math.floor((self.t - self._next_probe) / n.probe_interval) + 1)
-            for f in self.listeners:
-                f(self, "probe")
+            self._append_probes(self.t, self.probes.read())
         if n.snapshot_interval > 0 and self.t >= self._next_snapshot - 1e-12:
             self._next_snapshot += n.snapshot_interval * max(1, math.floor((self.t - self._next_snapshot) / n.snapshot_interval) + 1)
             for f in self.listeners:
                 f(self, "snapshot")
+
+    def _append_probes(self, t: float, values) -> None:
+        for name, value in zip(self.probes.names, values):
+            self.series[name][0].append(t)
+            self.series[name][1].append(float(value))
+        for f in self.listeners:
+            f(self, "probe")
 
     # ------------------------------------------------------------------ reading
     def probe(self, name: str) -> tuple[np.ndarray, np.ndarray]:

@@ -254,6 +254,31 @@ def test_the_step_gives_the_same_bits_with_plain_loops_and_one_step_a_launch(mon
         assert np.array_equal(phased, plain)
 
 
+def test_a_launch_samples_the_probes_as_the_host_does_without_cutting_the_launch():
+    """Without a listener that reads the state at a sample, the launch samples the probes
+    itself (probes.ProbeSet): the same values at the same times, bit for bit, as the host's
+    reading between launches cut at each sample, in fewer launches."""
+    def run(host):
+        sim = ts.Simulation(surge_case(dx=0.04, t_end=0.3, preset="consistent"))
+        if host:
+            sim.listeners.append(lambda sim, event: None)   # may read the state: the host samples
+        launches = []
+        sim.run(progress=lambda sim: launches.append(sim.steps))
+        return sim, len(launches)
+
+    (host, host_launches), (device, device_launches) = run(True), run(False)
+    assert host.steps == device.steps
+    assert device_launches < host_launches / 2, (device_launches, host_launches)
+    interval = host.case.numerics.probe_interval
+    for name in ("gauge", "wall"):
+        (t_host, v_host), (t_device, v_device) = host.probe(name), device.probe(name)
+        assert len(t_host) == round(0.3 / interval) + 1
+        assert np.array_equal(t_host, t_device) and np.array_equal(v_host, v_device), name
+        assert np.ptp(v_host) > 0   # the surge moves them both
+    # each sample at the first step that reaches its time
+    assert np.all(np.diff(t_host) > 0.5 * interval) and abs(t_host[-1] - 0.3) < 1e-9
+
+
 def test_the_antisymmetric_momentum_computes_each_pair_once_and_gives_the_full_sums(monkeypatch):
     """The default's momentum runs by stripes, each fluid pair once with its reaction added to
     the partner, and gives the accelerations that every particle summing all its own pairs

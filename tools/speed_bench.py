@@ -42,7 +42,7 @@ def tank(n_particles, moving, preset=DEFAULT_PRESET, probes=True, **settings):
 
 def rate(case, steps, arch, chunks=6):
     """Particle-steps per second as a run takes them (`advance_to`, which takes several steps
-    a launch where it can, up to the next probe sample), best of `chunks` spans of about
+    a launch where it can, sampling the probes in the launch), best of `chunks` spans of about
     `steps` steps each (the shared machine's other load only ever slows a span down), the
     Simulation, and the median CPU time over wall time."""
     sim = ts.Simulation(case, arch=arch)

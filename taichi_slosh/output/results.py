@@ -141,6 +141,7 @@ class ResultsWriter:
 
     append=True continues a file that `truncated_copy` prepared for a resumed run: its
     probe and snapshot datasets hold what the checkpoint had, and new samples follow."""
+    reads_state_on_probe = False   # it reads sim.series only: a launch may sample the probes itself
 
     def __init__(self, path, sim, solver_settings: dict | None = None, append: bool = False):
         self.path = path

@@ -7,7 +7,9 @@ second thread often woke only after the first had done the loop's work. So the s
 its loops as the phases of one parallel loop (`PhasedLoop`): one wake a step, and the blocks
 of each phase shared between the threads as they go (docs/benchmarks.md, "Speed,
 2026-12-18" and the section after it). A launch's steps are that loop's rounds
-(`run_steps`): one wake for up to 16 steps ("Speed, 2026-12-20 (twelfth session)").
+(`run_steps`): one wake for up to 64 steps ("Speed, 2026-12-20 (twelfth session)"), which
+the probes do not cut short: the launch samples them itself (probes.ProbeSet; "Speed,
+2026-12-24 (twenty-second session)").
 """
 
 from dataclasses import dataclass

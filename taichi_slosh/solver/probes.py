@@ -9,6 +9,12 @@ returns one value per probe.
   particles, so a probe on a wall reads the wall face itself. A point the fluid does not
   reach (fluid colour below 0.1) reads 0 Pa. With a bulk viscosity it reads the normal stress
   the wall feels, p + zeta drho/dt, as the ghosts carry it.
+
+A launch of several steps samples the probes itself, at the end of each step where a sample
+is due (`ProbeSet.decide`, then its two phases in the step's loop), so that the probes do not
+cut launches short: a short launch pays the second thread's late wake (loops.py). The host
+reads them between launches (`ProbeSet.read`) where a listener needs the state at each
+sample. Both compute the same arithmetic.
 """
 
 import numpy as np
@@ -65,17 +71,49 @@ class WaveGauge(_Sampler):
         self.samples = int(np.ceil(case.tank.height / self.step)) + 1
         self.colour = ti.field(float, (self.n, self.samples))
 
+        self.height = ti.field(ti.f64, self.n)
+
+    @property
+    def items(self) -> int:
+        return self.n * self.samples
+
+    @ti.func
+    def sample_item(self, item):
+        """The colour at one point of a gauge's line."""
+        k, m = item // self.samples, item % self.samples
+        s = PointSums(colour=0.0, weight=0.0, pressure=0.0)
+        self.solver.pairs.each_fluid(k, ti.Vector([self.point[k][0], m * ti.static(self.step)]), self, s)
+        self.colour[k, m] = s.colour
+
+    @ti.func
+    def value(self, k):
+        """The highest height on gauge k's line where the colour crosses 1/2, in f64; 0 where
+        the line is dry."""
+        top = -1
+        m = self.samples - 1
+        while m >= 0:
+            if self.colour[k, m] >= 0.5:
+                top = m
+                break
+            m -= 1
+        height = 0.0
+        if top >= 0:
+            height = ti.cast(top, ti.f64) * ti.static(self.step)
+            if top + 1 < self.samples:
+                c0, c1 = ti.cast(self.colour[k, top], ti.f64), ti.cast(self.colour[k, top + 1], ti.f64)
+                height = (ti.cast(top, ti.f64) + (c0 - 0.5) / (c0 - c1)) * ti.static(self.step)
+        return height - ti.static(self.still_level)
+
     @ti.kernel
     def _sample(self):
-        for k, m in ti.ndrange(self.n, self.samples):
-            s = PointSums(colour=0.0, weight=0.0, pressure=0.0)
-            self.solver.pairs.each_fluid(k, ti.Vector([self.point[k][0], m * self.step]), self, s)
-            self.colour[k, m] = s.colour
+        for item in range(self.items):
+            self.sample_item(item)
+        for k in range(self.n):
+            self.height[k] = self.value(k)
 
     def values(self) -> np.ndarray:
         self._sample()
-        colour = self.colour.to_numpy()
-        return np.array([surface_height(c, self.step) - self.still_level for c in colour])
+        return self.height.to_numpy()
 
 
 @ti.data_oriented
@@ -84,52 +122,133 @@ class PressureProbe(_Sampler):
 
     def __init__(self, case: Case, solver, probes, loader):
         super().__init__(case, solver, probes, loader)
-        self.value = ti.field(float, self.n)
+        self.pressure = ti.field(float, self.n)
+
+    @property
+    def items(self) -> int:
+        return self.n
+
+    @ti.func
+    def sample_item(self, k):
+        s = PointSums(colour=0.0, weight=0.0, pressure=0.0)
+        self.solver.pairs.each(k, self.point[k], self, s)
+        pressure = 0.0
+        if s.colour >= 0.1:
+            pressure = s.pressure / s.weight
+        self.pressure[k] = pressure
+
+    @ti.func
+    def value(self, k):
+        return ti.cast(self.pressure[k], ti.f64)
 
     @ti.kernel
     def _sample(self):
         for k in range(self.n):
-            s = PointSums(colour=0.0, weight=0.0, pressure=0.0)
-            self.solver.pairs.each(k, self.point[k], self, s)
-            value = 0.0
-            if s.colour >= 0.1:
-                value = s.pressure / s.weight
-            self.value[k] = value
+            self.sample_item(k)
 
     def values(self) -> np.ndarray:
         self._sample()
-        return self.value.to_numpy()
+        return self.pressure.to_numpy().astype(np.float64)
 
 
 SAMPLERS = {cls.kind.name: cls for cls in (WaveGauge, PressureProbe)}
 
 
+# ProbeSet.clock (f64): the next sample's time, whether this step takes one, which step of the
+# launch it is, and how many the launch has taken
+NEXT, DUE, STEP, TAKEN = range(4)
+
+
+@ti.data_oriented
 class ProbeSet:
     """Every probe of a case; `read()` gives their values in case order. The probe points
-    go into the solver's `loader` (its one set-up kernel: loading.py)."""
+    go into the solver's `loader` (its one set-up kernel: loading.py). In a launch: `decide`
+    at a step's end, then `sample_item` over `items` and `record`, the two phases that take
+    the sample, up to `capacity` samples a launch (one a step)."""
+    rebuilt_each_step = ("clock", "samples", "sample_step")   # every launch starts them (no checkpoint)
 
-    def __init__(self, case: Case, solver, loader):
+    def __init__(self, case: Case, solver, loader, capacity: int):
         self.names = [p.name for p in case.probes]
+        self.count = len(self.names)
+        self.interval = case.numerics.probe_interval
         self.groups = []
+        offset = 0
         for kind, sampler in SAMPLERS.items():
             members = [k for k, p in enumerate(case.probes) if p.kind == kind]
             if members:
-                self.groups.append((members, sampler(case, solver, [case.probes[k] for k in members], loader)))
+                group = sampler(case, solver, [case.probes[k] for k in members], loader)
+                self.groups.append((members, group, offset))
+                offset += group.items
+        self.items = offset
+        self.capacity = capacity
+        self.clock = ti.field(ti.f64, 4)
+        self.samples = ti.field(ti.f64, (capacity, self.count))
+        self.sample_step = ti.field(ti.i32, capacity)
 
     def read(self) -> np.ndarray:
         values = np.zeros(len(self.names))
-        for members, sampler in self.groups:
+        for members, sampler, _ in self.groups:
             values[members] = sampler.values()
         return values
 
+    # ------------------------------------------------------------ in a launch
+    @property
+    def report_slots(self) -> int:
+        """The launch's report: the next sample's time, the samples taken, and each one's step
+        and values."""
+        return 2 + self.capacity * (1 + self.count)
 
-def surface_height(colour: np.ndarray, step: float) -> float:
-    """Highest height where a column of colour samples (every `step` from 0) crosses 1/2."""
-    wet = np.nonzero(colour >= 0.5)[0]
-    if len(wet) == 0:
-        return 0.0
-    m = wet[-1]
-    if m + 1 >= len(colour):
-        return m * step
-    c0, c1 = colour[m], colour[m + 1]
-    return (m + (c0 - 0.5) / (c0 - c1)) * step
+    @ti.func
+    def start(self, next_sample):
+        """A launch's first step; next_sample = inf: the launch takes none."""
+        self.clock[NEXT] = next_sample
+        self.clock[DUE] = 0.0
+        self.clock[TAKEN] = 0.0
+
+    @ti.func
+    def decide(self, t, step, error):
+        """At the end of the launch's step `step`, now at t: whether it takes a sample, and
+        the next sample's time after it (as Simulation._record reckons it on the host)."""
+        c = ti.static(self.clock)
+        due = not error and t >= c[NEXT] - 1e-12
+        c[DUE] = ti.select(due, 1.0, 0.0)
+        if due:
+            interval = ti.static(self.interval)
+            c[NEXT] += interval * ti.max(1.0, ti.floor((t - c[NEXT]) / interval) + 1.0)
+            c[STEP] = ti.cast(step, ti.f64)
+
+    @ti.func
+    def sample_item(self, item):
+        if self.clock[DUE] != 0.0:
+            for g in ti.static(range(len(self.groups))):
+                _, sampler, offset = ti.static(self.groups[g])
+                if offset <= item < ti.static(offset + sampler.items):
+                    sampler.sample_item(item - offset)
+
+    @ti.func
+    def record(self):
+        c = ti.static(self.clock)
+        if c[DUE] != 0.0:
+            taken = ti.cast(c[TAKEN], ti.i32)
+            self.sample_step[taken] = ti.cast(c[STEP], ti.i32)
+            for g in ti.static(range(len(self.groups))):
+                members, sampler, _ = ti.static(self.groups[g])
+                for k in ti.static(range(len(members))):
+                    self.samples[taken, ti.static(members[k])] = sampler.value(k)
+            c[TAKEN] = ti.cast(taken + 1, ti.f64)
+
+    @ti.func
+    def write_report(self, report: ti.template(), base: ti.template()):
+        report[base] = self.clock[NEXT]
+        report[base + 1] = self.clock[TAKEN]
+        ti.loop_config(serialize=True)   # a parallel loop would wake the threads once more
+        for k in range(ti.cast(self.clock[TAKEN], ti.i32)):
+            report[base + 2 + k] = ti.cast(self.sample_step[k], ti.f64)
+            for j in ti.static(range(self.count)):
+                report[base + 2 + ti.static(self.capacity) + k * ti.static(self.count) + j] = self.samples[k, j]
+
+    def taken(self, report: np.ndarray):
+        """From a launch's report part: the next sample's time, and [(step, values)] in order."""
+        steps = report[2:2 + self.capacity]
+        values = report[2 + self.capacity:].reshape(self.capacity, self.count)
+        return float(report[0]), [(int(steps[k]), values[k]) for k in range(int(report[1]))]

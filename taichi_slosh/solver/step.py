@@ -14,6 +14,7 @@ symplectically:
     v += dt/2 a                                  kick       (+ max |v|, |a|, finiteness)
     every N steps: Shepard density               (Eq. 10-11)
     the next step's dt and tank frame            step end   (serial; the launch may go on)
+    where a sample is due: the probes            probes     (probes.ProbeSet; a case with probes)
 Evaluating the pressure with a density that lags the positions (the usual one-evaluation
 leapfrog) is unconditionally unstable for that mode without density diffusion.
 
@@ -42,7 +43,7 @@ from .structs import struct
 from .walls import CoupledWalls, place_walls
 
 STATUS_BLOCK = 64   # particles per reduction block of the step's maxima
-MAX_STEPS = 16      # steps one launch may take (Solver.advance)
+MAX_STEPS = 64      # steps one launch may take (Solver.advance); 16 before the probes were sampled in it
 # dt <= this h^2 / zeta for the bulk viscosity (zeta = beta h c, so this is dt <= (F / beta) h / c):
 # zeta dt / h^2 = 0.75 (beta 1.5 at the default CFL 0.5) held in every bench and registry case;
 # with the limit binding at CFL 1.0, 1.0 held and 1.2 lost the surge within 0.1 s (benchmarks.md,
@@ -58,7 +59,8 @@ CLOCK_SLOTS = 13
 # step's max |v| and |a|, and how many steps have made one
 KEEP, MOVED, SPEED, ACCELERATION, RELISTS = range(5)
 LIST_SLOTS = 5
-REPORT_SLOTS = status.SLOTS + 2 + MAX_STEPS   # the status, the next dt, the steps taken, their dts
+STEP_REPORT_SLOTS = status.SLOTS + 2 + MAX_STEPS   # the status, the next dt, the steps taken, their dts;
+                                                    # then the probes' part (ProbeSet.report_slots)
 
 StepArgs = struct(dt=float, frame=Frame, shepard=ti.i32, relist=ti.i32)
 FirstPassState = struct(gradient=GradientSums, continuity=ContinuityState)
@@ -148,10 +150,11 @@ class Solver:
         self.rates = Rates(case, self.fluid, self.walls, self.corrections, self.terms, self.kernel, sound_speed)
         self.first_pass = _GradientsAndContinuity(self.corrections, self.rates.continuity)
         self.wall_values = _WallValues(self.walls, self.pairs)
+        self.probes = ProbeSet(case, self, loader, MAX_STEPS) if case.probes else None
+        self.has_probes = self.probes is not None
         self.phases = self._phases()
         config = ti.lang.impl.current_cfg()
         self.loop = PhasedLoop(config.arch == ti.cpu, config.cpu_max_num_threads, len(self.phases), MAX_STEPS)
-        self.probes = ProbeSet(case, self, loader) if case.probes else None
         loader.load()   # one kernel fills every field the set-up gave values (loading.py)
 
     def _phases(self) -> tuple:
@@ -176,6 +179,8 @@ class Solver:
         if self.terms.density_correction:
             phases += [Phase(self._shepard_density, n), Phase(self._shepard_copy, n, LIGHT_BLOCK)]
         phases += [Phase(self._step_end, 1, serial=True)]
+        if self.probes is not None:
+            phases += [Phase(self._probe_points, self.probes.items), Phase(self._probe_record, 1, serial=True)]
         return tuple(phases)
 
     def _wall_values(self, for_momentum: bool) -> list:
@@ -199,9 +204,13 @@ class Solver:
         work out the tank frame itself, MAX_STEPS; else one."""
         return MAX_STEPS if self.loop.workers and self.motion.available else 1
 
+    @property
+    def report_slots(self) -> int:
+        return STEP_REPORT_SLOTS + (self.probes.report_slots if self.probes is not None else 0)
+
     @ti.kernel
     def advance(self, steps: ti.i32, t: ti.f64, t_stop: ti.f64, t_end: ti.f64, dt: ti.f64, step_number: ti.i32,
-                gx: float, gy: float, angular_velocity: float, angular_acceleration: float,
+                gx: float, gy: float, angular_velocity: float, angular_acceleration: float, next_sample: ti.f64,
                 report: ti.types.ndarray(dtype=ti.f64, ndim=1)):
         """Up to `steps` steps of the module docstring from time t in one kernel, their loops the
         phases of one `PhasedLoop` (launch overhead once, and on the CPU one wake of the
@@ -209,10 +218,11 @@ class Solver:
         past t_stop, or that raises an error. dt >= 0: the first step's dt; else each step's
         is the last one's bound (`_step_end`), clipped to t_end. (gx, gy, ...) is the frame at
         the first step's end where the kernel cannot work it out (frame.frame_at). Step
-        number k > 0 runs the Shepard filter where k is a multiple of its interval.
-        `report` gets the last step's status vector, the next dt, the steps taken and their
-        dts: a second launch to read them cost 0.2 ms a step, and a returned vector 75 us
-        more than this."""
+        number k > 0 runs the Shepard filter where k is a multiple of its interval. The probes
+        are sampled from next_sample on, on their interval (inf: none). `report` gets the last
+        step's status vector, the next dt, the steps taken and their dts, and the samples: a
+        second launch to read them cost 0.2 ms a step, and a returned vector 75 us more than
+        this."""
         c = ti.static(self.clock)
         c[T] = t
         c[T_STOP] = t_stop
@@ -231,13 +241,18 @@ class Solver:
             c[ANGULAR_VELOCITY] = angular_velocity
             c[ANGULAR_ACCELERATION] = angular_acceleration
         self._clear_maxima()   # a restored checkpoint of an older revision may hold some
+        if ti.static(self.has_probes):
+            self.probes.start(next_sample)
         self.loop.run_steps(self.phases, self, steps)
         for k in ti.static(range(status.SLOTS)):
             report[k] = ti.cast(self.reported[k], ti.f64)
         report[status.SLOTS] = c[NEXT_DT]
         report[status.SLOTS + 1] = c[DONE]
-        for k in ti.static(range(MAX_STEPS)):
+        ti.loop_config(serialize=True)   # a parallel loop would wake the threads once more
+        for k in range(ti.cast(c[DONE], ti.i32)):
             report[status.SLOTS + 2 + k] = self.step_dt[k]
+        if ti.static(self.has_probes):
+            self.probes.write_report(report, STEP_REPORT_SLOTS)
 
     # ---------------------------------------------------------------- the launch's steps
     @ti.func
@@ -322,6 +337,8 @@ class Solver:
         c[DONE] = done
         t = c[T] + c[DT]
         c[T] = t
+        if ti.static(self.has_probes):
+            self.probes.decide(t, done - 1, st[status.ERROR_CODE] > 0)
         stop = st[status.ERROR_CODE] > 0 or t >= c[T_STOP] - 1e-12 or done >= ti.cast(c[STEPS], ti.i32)
         if ti.static(not self.motion.available):
             stop = True
@@ -332,6 +349,14 @@ class Solver:
             c[STEP_NUMBER] += 1
 
     # ---------------------------------------------------------------- the phases, per item
+    @ti.func
+    def _probe_points(self, item, args):
+        self.probes.sample_item(item)
+
+    @ti.func
+    def _probe_record(self, _, args):
+        self.probes.record()
+
     @ti.func
     def _sort(self, _, args):
         if args.relist:
