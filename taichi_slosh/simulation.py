@@ -72,7 +72,11 @@ class Simulation:
         self.steps = 0
         self.dt = 0.0
         self.series = {p.name: ([], []) for p in case.probes}
-        self.listeners: list[Callable] = []   # called as f(sim, event) for "probe"/"snapshot"
+        # called as f(sim, event) for "probe"/"snapshot". At a "probe" event a listener may read
+        # the whole state, so the launches stop at each sample, unless every listener says
+        # reads_state_on_probe = False (it reads sim.series only): then a launch samples the probes
+        # itself and calls the listeners after it, once per sample (ResultsWriter)
+        self.listeners: list[Callable] = []
         self._next_probe = 0.0
         self._next_snapshot = 0.0
         self._stop_by = math.inf
