@@ -47,6 +47,74 @@ def surge_elevation(length, depth, amplitude, period, phase, x, t, g=9.81):
     return -(s_dd * xc + (da * np.sin(k * xc)).sum(axis=-1)) / g
 
 
+def _surge_modes_at(length, depth, amplitude, period, phase, t, g):
+    """Linear surge: each odd mode's potential a_n(t) and a_n'(t) (phi = sum a_n sin(k_n x_c)
+    cosh(k_n (z + h)) / cosh(k_n h)), the closed form of surge_elevation's oscillators."""
+    k, w, c = _modes(length, depth, g)
+    W, A = 2 * math.pi / period, amplitude
+    den = w**2 - W**2
+    B = -c * A * W**3 * math.cos(phase) / den
+    C = c * A * W**2 * w * math.sin(phase) / den
+    t = np.asarray(t, float)[..., None]
+    a = c * A * W**3 * np.cos(W * t + phase) / den + B * np.cos(w * t) + C * np.sin(w * t)
+    da = -c * A * W**4 * np.sin(W * t + phase) / den - B * w * np.sin(w * t) + C * w * np.cos(w * t)
+    return k, a, da
+
+
+def surge_elevation_second_order(length, depth, amplitude, period, phase, x, t, g=9.81, modes=80, points=800,
+                                 dt=2e-3):
+    """The second-order part eta_2 of the surge elevation from rest (Stokes expansion about
+    surge_elevation's eta_1; it grows as amplitude^2). In the tank frame the free surface keeps
+    phi_t + |grad phi|^2 / 2 + g eta + S'' x = 0 and eta_t = phi_z - phi_x eta_x at z = eta;
+    taken to second order at z = 0,
+        phi_2t + g eta_2 = -Q,  Q = |grad phi_1|^2 / 2 + eta_1 phi_1tz
+        eta_2t - phi_2z = K,    K = -phi_1x eta_1x + eta_1 phi_1zz,
+    from phi_2 = eta_2 = 0 (rest). phi_2 and eta_2 are expanded in the tank's modes cos(m pi x / L),
+    m = 1..modes (the mean stays 0: the integral of K over the tank is 0), Q and K projected on
+    them over `points` midpoints, and the modes' pairs of equations integrated by RK4 in steps
+    of dt; eta_2 between the steps is interpolated. Returns eta_2 at x over t."""
+    t = np.asarray(t, float)
+    L, h = length, depth
+    xg = (np.arange(points) + 0.5) * L / points
+    xc = xg - L / 2
+    m = np.arange(1, modes + 1)
+    km = m * math.pi / L
+    gain_z = km * np.tanh(km * h)                     # phi_2z = gain_z p_m at z = 0
+    basis = np.cos(np.outer(km, xg))                  # (modes, points)
+    project = 2.0 / points * basis                    # (2 / L) integral over the tank
+    k = _modes(L, h, g)[0]
+    sin_k, cos_k = np.sin(np.outer(xc, k)), np.cos(np.outer(xc, k))
+    tanh_k = np.tanh(k * h)
+    W, A = 2 * math.pi / period, amplitude
+
+    def rates(time, p, e):
+        _, a, da = _surge_modes_at(L, h, A, period, phase, time, g)
+        s_dd = -A * W**2 * math.sin(W * time + phase)
+        phi_x, phi_z = cos_k @ (a * k), sin_k @ (a * k * tanh_k)
+        phi_zz, phi_tz = sin_k @ (a * k**2), sin_k @ (da * k * tanh_k)
+        eta = -(s_dd * xc + sin_k @ da) / g
+        eta_x = -(s_dd + cos_k @ (da * k)) / g
+        Q = 0.5 * (phi_x**2 + phi_z**2) + eta * phi_tz
+        K = -phi_x * eta_x + eta * phi_zz
+        return -g * e - project @ Q, gain_z * p + project @ K
+
+    steps = int(math.ceil(max(t.max(initial=0.0), 0.0) / dt))
+    times = np.arange(steps + 1) * dt
+    p, e = np.zeros(modes), np.zeros(modes)
+    history = np.zeros((steps + 1, modes))
+    for n in range(steps):
+        t0 = times[n]
+        k1 = rates(t0, p, e)
+        k2 = rates(t0 + dt / 2, p + dt / 2 * k1[0], e + dt / 2 * k1[1])
+        k3 = rates(t0 + dt / 2, p + dt / 2 * k2[0], e + dt / 2 * k2[1])
+        k4 = rates(t0 + dt, p + dt * k3[0], e + dt * k3[1])
+        p = p + dt / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+        e = e + dt / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+        history[n + 1] = e
+    at_x = history @ np.cos(km * np.asarray(x, float))
+    return np.interp(t, times, at_x)
+
+
 def _pitch_modes(length, depth, period, centre_height, g):
     """Each mode's amplitude a_n (eta = -sum c_n a_n sin(k_n x_c)) is the tilt plus a dynamic
     part, a_n = theta + b_n, with b_n'' + w_n^2 b_n = K_n theta'', K_n = 1 + w_n^2 Q_n / g:

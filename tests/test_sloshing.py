@@ -43,6 +43,31 @@ def test_short_surge_run_is_bounded_and_fills_probes():
     assert np.mean(pw) == pytest.approx(1000 * 9.81 * 0.3, rel=0.15)
 
 
+def test_the_off_resonance_surge_follows_second_order_theory():
+    """A = 20 mm at 0.7 omega_1 (the accuracy bench's surge_offres) at 20 particles across the
+    depth: 40 mm waves (k a = 0.07), whose second-order part is 4% of the linear peak at the
+    gauge. The default is 4.7% from linear theory and 2.5% from linear + second order (0.8% at
+    n = 40; benchmarks.md, "Twenty-fourth round")."""
+    from taichi_slosh.settings import Case, FluidBlock, Harmonic, Motion, Numerics, Probe, Tank, apply_overrides
+    from taichi_slosh.theory import surge_elevation_second_order
+    L, h, amplitude = 1.73, 0.6, 0.02
+    period = 2 * math.pi / (0.7 * natural_frequency(L, h))
+    case = apply_overrides(Case(name="offres", tank=Tank(L, 1.15), fluid_blocks=[FluidBlock(height=h)],
+                                motion=Motion(surge=Harmonic(amplitude, period, math.pi / 2)),
+                                probes=[Probe("gauge", "wave_gauge", 0.05)],
+                                numerics=Numerics(dx=h / 20, t_end=2 * period, snapshot_interval=0.0)))
+    sim = ts.Simulation(case)
+    sim.run()
+    t, eta = sim.probe("gauge")
+    linear = wave_elevation(case, 0.05, t)
+    second = linear + surge_elevation_second_order(L, h, amplitude, period, math.pi / 2, 0.05, t)
+    peak = np.abs(linear).max()
+    error_linear, error_second = (np.sqrt(np.mean((eta - ref) ** 2)) / peak for ref in (linear, second))
+    print(f"RMS / peak: {error_linear:.4f} against linear theory, {error_second:.4f} with the second order")
+    assert error_second < 0.035
+    assert error_second < 0.7 * error_linear
+
+
 def test_short_pitch_run_is_bounded_and_fills_probes():
     case = ts.load_case("pitch")
     case.numerics.dx = 0.005

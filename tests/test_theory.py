@@ -85,3 +85,27 @@ def test_the_start_pressure_at_the_surface_is_rho_g_times_the_free_elevation():
         # deeper, the first mode's share falls as cosh(k y) / cosh(k h)
         deep = pitch_start_pressure(**PITCH_TANK, phase=math.pi, x=x, y=0.06, t=t)
         assert 0.3 < np.abs(deep).max() / np.abs(p).max() < 0.5
+
+
+def test_the_second_order_surge_part_vanishes_where_the_surface_stays_a_plane():
+    """A tank accelerated slowly keeps a plane surface, eta = -S'' x_c / g, at any amplitude,
+    so its second-order part must vanish; off resonance at 0.7 omega_1 (the bench's surge_offres)
+    it is 4% of the linear peak at the gauge by the wall and it grows as the amplitude squared."""
+    from taichi_slosh.theory import natural_frequency, surge_elevation, surge_elevation_second_order
+    L, h = 1.73, 0.6
+    slow = 2 * math.pi / (0.05 * natural_frequency(L, h))   # 22 s: the quasi-static tilt
+    t = np.arange(0.0, 5.0, 0.01)
+    # 3 m of travel, but under 0.1 m/s^2 over 5 s: the frame sees the acceleration alone
+    tilt = surge_elevation(L, h, 3.0, slow, 0.0, 0.05, t)
+    second = surge_elevation_second_order(L, h, 3.0, slow, 0.0, 0.05, t)
+    # a 7 mm tilt at the wall, with no second-order part: a wave that high off resonance has
+    # 0.7% of its height (below), 40 times the 1.6e-4 here
+    assert np.abs(tilt).max() > 0.005
+    assert np.abs(second).max() < 1e-3 * np.abs(tilt).max()
+    T = 2 * math.pi / (0.7 * natural_frequency(L, h))
+    t = np.arange(0.0, 2 * T, 0.01)
+    peak = np.abs(surge_elevation(L, h, 0.02, T, math.pi / 2, 0.05, t)).max()
+    second = surge_elevation_second_order(L, h, 0.02, T, math.pi / 2, 0.05, t)
+    assert 0.03 < np.sqrt(np.mean(second**2)) / peak < 0.06
+    half = surge_elevation_second_order(L, h, 0.01, T, math.pi / 2, 0.05, t)
+    assert np.abs(4 * half - second).max() < 1e-9 * np.abs(second).max() + 1e-15
