@@ -13,7 +13,9 @@ Problems:
   free_mode     first mode of a 0.3 m tank, 0.12 m fill, 6 mm at the walls (k a = 0.06), four
                 periods: |period / linear theory - 1|
   surge_offres  1.73 m tank, 0.6 m fill, A = 20 mm at 0.7 omega_1: a 40 mm linear response
-                (k a = 0.07) against the linear transient: RMS gauge error over its peak
+                (k a = 0.07) against the linear transient plus its second-order part
+                (theory.surge_elevation_second_order): RMS gauge error over the linear peak;
+                error_linear: against the linear transient alone
   surge_t13     the paper's 1.73 m tank at T = 1.3 s, A = 32 mm, 10 s: RMS gauge difference
                 from linear theory relative to its peak (not a linear regime: a comparison)
   free_mode_long  the free mode for 50 periods (33.6 s): the wave energy kept (wave_energy_kept)
@@ -61,7 +63,7 @@ import taichi_slosh as ts  # noqa: E402
 from taichi_slosh.settings import (Case, FluidBlock, Harmonic, Motion, Numerics, Probe, Tank,  # noqa: E402
                                    apply_overrides)
 from taichi_slosh.theory import (acoustic_frequency, fitted_wave, natural_frequency, numerical_viscosity,  # noqa: E402
-                                 pitch_start_pressure, split_bands, wave_elevation)
+                                 pitch_start_pressure, split_bands, surge_elevation_second_order, wave_elevation)
 
 RHO, G = 1000.0, 9.81
 
@@ -103,7 +105,9 @@ def free_mode_long(n_depth):
     return case, error
 
 
-def _surge(name, n_depth, amplitude, period, t_end):
+def _surge(name, n_depth, amplitude, period, t_end, second_order=False):
+    """second_order: the error against linear + second-order theory (error_linear: against
+    linear theory alone)."""
     h = 0.6
     case = Case(name=name, tank=Tank(1.73, 1.15), fluid_blocks=[FluidBlock(height=h)],
                 motion=Motion(surge=Harmonic(amplitude, period, math.pi / 2)),
@@ -113,15 +117,23 @@ def _surge(name, n_depth, amplitude, period, t_end):
     def error(sim):
         t, eta = sim.probe("gauge")
         ref = wave_elevation(case, 0.05, t)
-        return {"error": float(np.sqrt(np.mean((eta - ref) ** 2)) / np.abs(ref).max())}
+        peak = np.abs(ref).max()
+        linear = float(np.sqrt(np.mean((eta - ref) ** 2)) / peak)
+        if not second_order:
+            return {"error": linear}
+        ref = ref + surge_elevation_second_order(1.73, h, amplitude, period, math.pi / 2, 0.05, t)
+        return {"error": float(np.sqrt(np.mean((eta - ref) ** 2)) / peak), "error_linear": linear}
     return case, error
 
 
 def surge_offres(n_depth):
     w1 = natural_frequency(1.73, 0.6)
     # a linear wave must be both small (k a << 1) and resolved (a of a few dx): with
-    # k h = 1.1, a / dx = (k a) n / 1.1, so 40 mm is 0.7 dx at n = 10 and 2 dx at n = 30
-    return _surge("surge_offres", n_depth, 0.02, 2 * math.pi / (0.7 * w1), 2 * 2 * math.pi / (0.7 * w1))
+    # k h = 1.1, a / dx = (k a) n / 1.1, so 40 mm is 0.7 dx at n = 10 and 2 dx at n = 30. The
+    # second-order part is 4% of the peak at the gauge: linear theory alone is a floor that
+    # every converged run stands on (benchmarks.md, "Twenty-fourth round")
+    return _surge("surge_offres", n_depth, 0.02, 2 * math.pi / (0.7 * w1), 2 * 2 * math.pi / (0.7 * w1),
+                  second_order=True)
 
 
 def surge_t13(n_depth):
@@ -386,7 +398,7 @@ def derived_rows(row):
 
 GAUGE_PROBLEMS = ("free_mode", "surge_offres", "surge_t13")   # judged on a wave-gauge history
 METRIC = {"hydrostatic": "|p_bottom / rho g h - 1|", "free_mode": "|T / T_linear - 1|",
-          "surge_offres": "RMS gauge error / peak", "surge_t13": "RMS difference from linear / peak",
+          "surge_offres": "RMS gauge error / peak (against linear + second order)", "surge_t13": "RMS difference from linear / peak",
           "wave_decay": "|nu_num| (m^2/s)", "still_water": "|p_bottom / rho g h - 1| over 5-10 s",
           "pitch_4deg": "max |P amplitude / linear - 1|", "pitch_8deg": "max |P amplitude / linear (twice 4 deg) - 1|",
           "free_mode_long": "|T / T_linear - 1| over 50 periods"}

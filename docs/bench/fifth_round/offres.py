@@ -1,7 +1,7 @@
 """surge_offres diagnosis: RMS error / peak against the linear transient at several gauges
 and amplitudes. usage: offres.py N PRESET AMP_MM [key=value ...]"""
-import math, sys, time
-sys.path.insert(0, "/work/main")
+import math, os, sys, time
+sys.path.insert(0, os.environ.get("TREE", "/work/main"))   # TREE, OUTDIR: twenty-fourth round
 import numpy as np
 import taichi_slosh as ts
 from taichi_slosh.settings import Case, FluidBlock, Harmonic, Motion, Numerics, Probe, Tank, apply_overrides
@@ -36,6 +36,6 @@ for i, x in enumerate(xs):
     out[x] = (np.sqrt(np.mean(err**2)) / peak, gain, off / peak, np.sqrt(np.mean(res**2)) / peak)
     print(f"n={n} {preset} {over} A={amp*1000:.0f}mm x={x:.3f}: rms/peak {out[x][0]:.4f} gain {gain:.4f} "
           f"offset/peak {off/peak:+.4f} resid/peak {out[x][3]:.4f} peak {peak*1000:.1f} mm", flush=True)
-np.savez(f"/tmp/r5/offres_{preset}_{n}_{int(amp*1000)}_{'_'.join(f'{k}{v}' for k,v in over.items())}.npz",
+np.savez(os.path.join(os.environ.get("OUTDIR", "/tmp/r5"), f"offres_{preset}_{n}_{int(amp*1000)}_{'_'.join(f'{k}{v}' for k,v in over.items())}.npz"),
          **{f"t{i}": sim.probe(f'g{i}')[0] for i in range(len(xs))}, **{f"e{i}": sim.probe(f'g{i}')[1] for i in range(len(xs))})
 print("wall", round(wall, 1))
