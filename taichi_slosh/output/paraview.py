@@ -38,7 +38,7 @@ def _append(ds, data):
 class ParaviewWriter:
     """A Simulation listener writing every snapshot to `path`. keep=k continues a file
     (a resumed run) after its first k steps, dropping any later ones."""
-    reads_state_on_probe = False   # it reads sim.series only: a launch may sample the probes itself
+    reads_state_on_probe = False   # it takes snapshots only: a launch may sample the probes itself
 
     def __init__(self, path, sim, keep: int | None = None):
         self.path = str(path)
