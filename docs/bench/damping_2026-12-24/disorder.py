@@ -1,12 +1,12 @@
 """How the free mode's particles disorder over time: the spread of each particle's
 nearest-neighbour distance (std / dx, and the 1st percentile / dx) over the particles more
 than 3 dx from every wall and the surface, every 5 periods; AMP_MM = 0: the still tank.
-usage: [TREE=..] disorder.py N AMP_MM PERIODS"""
+usage: [TREE=..] disorder.py N AMP_MM PERIODS [key=value ...]"""
 import math, os, sys
 sys.path.insert(0, os.environ.get("TREE", "/work/main"))
 import numpy as np
 import taichi_slosh as ts
-from taichi_slosh.settings import Case, FluidBlock, Numerics, Probe, Tank
+from taichi_slosh.settings import Case, FluidBlock, Numerics, Probe, Tank, apply_overrides
 from taichi_slosh.theory import natural_frequency
 
 n, amp, periods = int(sys.argv[1]), float(sys.argv[2]) / 1000, int(sys.argv[3])
@@ -16,8 +16,15 @@ dx = h / n
 case = Case(name="free_mode", tank=Tank(L, 0.25), fluid_blocks=[FluidBlock(height=h, wave_amplitude=amp)],
             probes=[Probe("gauge", "wave_gauge", L / 4)],
             numerics=Numerics(dx=dx, t_end=periods * T, probe_interval=0.005, snapshot_interval=0.0))
+over = dict(a.split("=") for a in sys.argv[4:])
+for key, value in over.items():
+    try:
+        over[key] = float(value)
+    except ValueError:
+        pass
+case = apply_overrides(case, settings=over)
 sim = ts.Simulation(case)
-print(f"n={n} A={amp*1000:g} mm")
+print(f"n={n} A={amp*1000:g} mm {' '.join(sys.argv[4:])}")
 for p in range(0, periods + 1, 5):
     if p:
         sim.advance_to(p * T)
