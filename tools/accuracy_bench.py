@@ -23,6 +23,8 @@ Problems:
                 the first mode (VALIDATION.md 3), in m^2/s; lower is better
   still_water   the hydrostatic tank for 10 s: |mean bottom pressure over 5-10 s / rho g h - 1|,
                 with its noise (std / rho g h) and the largest speed at the end / sqrt(g h)
+  still_water_long  the same for 30 s, with max_speed_after_10s: the largest speed over 10-30 s
+                (every 0.05 s) / sqrt(g h), which issue 10 bounds by 1e-3
   pitch_4deg    pitch_pressure_4deg (0.92 m tank, 75% fill, 4 deg at 2 rad/s, 10 s): the worst
                 of P1 and P2's |amplitude / linear theory - 1| (VALIDATION.md 2: 327 and 323 Pa),
                 with their means against rho g depth and the residual after the fit / amplitude:
@@ -153,6 +155,15 @@ def still_water(n_depth):
     return case, error
 
 
+def still_water_long(n_depth):
+    """The still tank for 30 s: issue 10 bounds its largest speed after 10 s, and its
+    stick-slip bursts come between 10 and 30 s (max_speed_after_10s, from the trace)."""
+    case, error = still_water(n_depth)
+    case.name = "still_water_long"
+    case.numerics.t_end = 30.0
+    return case, error
+
+
 # VALIDATION.md 2: linear pressure swing and hydrostatic mean at P1 (0.06 m) and P2 (0.17 m),
 # at 4 degrees; the swing is linear in the angle (8 degrees: twice), the mean is not changed
 PITCH_4DEG = {"P1": (327.0, 3973.0), "P2": (323.0, 2894.0)}
@@ -212,13 +223,13 @@ def pitch_8deg(n_depth):
 
 
 PROBLEMS = {"hydrostatic": hydrostatic, "free_mode": free_mode, "free_mode_long": free_mode_long, "surge_offres": surge_offres, "surge_t13": surge_t13,
-            "still_water": still_water, "pitch_4deg": pitch_4deg, "pitch_8deg": pitch_8deg}
+            "still_water": still_water, "still_water_long": still_water_long, "pitch_4deg": pitch_4deg, "pitch_8deg": pitch_8deg}
 FULL = {"hydrostatic": [10, 20, 40, 80], "free_mode": [10, 16, 24, 40], "free_mode_long": [20],
         "surge_offres": [10, 15, 20, 30], "surge_t13": [10, 15, 20, 30],
-        "still_water": [10, 20, 40], "pitch_4deg": [15, 31], "pitch_8deg": [15, 31]}
+        "still_water": [10, 20, 40], "still_water_long": [10, 20], "pitch_4deg": [15, 31], "pitch_8deg": [15, 31]}
 QUICK = {"hydrostatic": [10, 15, 20, 30], "free_mode": [10, 13, 16, 20], "free_mode_long": [],
-         "surge_offres": [8, 10, 12, 15], "surge_t13": [10], "still_water": [10, 20], "pitch_4deg": [15],
-         "pitch_8deg": []}
+         "surge_offres": [8, 10, 12, 15], "surge_t13": [10], "still_water": [10, 20], "still_water_long": [],
+         "pitch_4deg": [15], "pitch_8deg": []}
 
 
 class Trace:
@@ -227,6 +238,7 @@ class Trace:
     def __init__(self, every=5):
         self.every, self.count = every, 0
         self.t, self.energy, self.kinetic, self.height, self.wave_raise = [], [], [], [], []
+        self.max_speed = []   # the step's largest particle speed, m/s
 
     def __call__(self, sim, event):
         if event != "probe":
@@ -238,6 +250,7 @@ class Trace:
             self.kinetic.append(e["kinetic"])
             self.height.append(float(sim.centre_of_mass()[1]))
             self.wave_raise.append(wave_raise(sim))
+            self.max_speed.append(sim.status.max_speed)
         self.count += 1
 
 
@@ -284,6 +297,11 @@ def state_metrics(sim, trace, problem):
            "centre_drift_dx": float((height[late].mean() - height[0]) / case.numerics.dx),
            "centre_drift_net_dx": float(((height - raised)[late].mean() - (height - raised)[0]) / case.numerics.dx),
            "energy_drift": float((trace.energy[-1] - trace.energy[0]) / (m.sum() * G * case.tank.height))}
+    if problem in ("still_water", "still_water_long"):
+        after = t >= 10.0 - 1e-9
+        if after.any():
+            speed = np.array(trace.max_speed)[after].max()
+            out["max_speed_after_10s"] = float(speed / math.sqrt(G * case.fluid_blocks[0].height))
     if problem in ("free_mode", "free_mode_long"):
         # the wave's energy is what the run holds above the same tank's still run: the
         # lattice settles and the acoustic start decays in both
@@ -400,6 +418,7 @@ GAUGE_PROBLEMS = ("free_mode", "surge_offres", "surge_t13")   # judged on a wave
 METRIC = {"hydrostatic": "|p_bottom / rho g h - 1|", "free_mode": "|T / T_linear - 1|",
           "surge_offres": "RMS gauge error / peak (against linear + second order)", "surge_t13": "RMS difference from linear / peak",
           "wave_decay": "|nu_num| (m^2/s)", "still_water": "|p_bottom / rho g h - 1| over 5-10 s",
+          "still_water_long": "|p_bottom / rho g h - 1| over 5-30 s",
           "pitch_4deg": "max |P amplitude / linear - 1|", "pitch_8deg": "max |P amplitude / linear (twice 4 deg) - 1|",
           "free_mode_long": "|T / T_linear - 1| over 50 periods"}
 
