@@ -34,22 +34,18 @@ def surge_elevation(length, depth, amplitude, period, phase, x, t, g=9.81):
     Solves a_n'' + w_n^2 a_n = -c_n S''' with a_n(0) = 0, a_n'(0) = -c_n S''(0) in closed
     form; eta = -(S'' x_c + sum a_n' sin(k_n x_c)) / g.
     """
-    t = np.asarray(t, float)[..., None]
+    t = np.asarray(t, float)
     xc = np.asarray(x, float) - length / 2
-    k, w, c = _modes(length, depth, g)
+    k, _, da = _surge_modes_at(length, depth, amplitude, period, phase, t, g)
     W = 2 * math.pi / period
-    A = amplitude
-    den = w**2 - W**2
-    B = -c * A * W**3 * math.cos(phase) / den
-    C = c * A * W**2 * w * math.sin(phase) / den
-    da = -c * A * W**4 * np.sin(W * t + phase) / den - B * w * np.sin(w * t) + C * w * np.cos(w * t)
-    s_dd = -A * W**2 * np.sin(W * t[..., 0] + phase)
+    s_dd = -amplitude * W**2 * np.sin(W * t + phase)
     return -(s_dd * xc + (da * np.sin(k * xc)).sum(axis=-1)) / g
 
 
 def _surge_modes_at(length, depth, amplitude, period, phase, t, g):
     """Linear surge: each odd mode's potential a_n(t) and a_n'(t) (phi = sum a_n sin(k_n x_c)
-    cosh(k_n (z + h)) / cosh(k_n h)), the closed form of surge_elevation's oscillators."""
+    cosh(k_n (z + h)) / cosh(k_n h)), the closed form of surge_elevation's oscillators
+    (its docstring). Returns k_n and a_n, a_n' of shape t + (modes,)."""
     k, w, c = _modes(length, depth, g)
     W, A = 2 * math.pi / period, amplitude
     den = w**2 - W**2
