@@ -6,7 +6,7 @@ import math, os, sys
 sys.path.insert(0, os.environ.get("TREE", "/work/main"))
 import numpy as np
 import taichi_slosh as ts
-from taichi_slosh.settings import Case, FluidBlock, Numerics, Probe, Tank, apply_overrides
+from taichi_slosh.settings import Case, FluidBlock, Numerics, Probe, Tank, apply_overrides, parse_value
 from taichi_slosh.theory import natural_frequency
 
 n, amp, periods = int(sys.argv[1]), float(sys.argv[2]) / 1000, int(sys.argv[3])
@@ -16,12 +16,7 @@ dx = h / n
 case = Case(name="free_mode", tank=Tank(L, 0.25), fluid_blocks=[FluidBlock(height=h, wave_amplitude=amp)],
             probes=[Probe("gauge", "wave_gauge", L / 4)],
             numerics=Numerics(dx=dx, t_end=periods * T, probe_interval=0.005, snapshot_interval=0.0))
-over = dict(a.split("=") for a in sys.argv[4:])
-for key, value in over.items():
-    try:
-        over[key] = float(value)
-    except ValueError:
-        pass
+over = {key: parse_value(value) for key, value in (a.split("=", 1) for a in sys.argv[4:])}   # as --set reads them
 case = apply_overrides(case, settings=over)
 sim = ts.Simulation(case)
 print(f"n={n} A={amp*1000:g} mm {' '.join(sys.argv[4:])}")
