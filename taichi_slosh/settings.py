@@ -202,6 +202,11 @@ class Features:
                                        # the pair's non-conservative part, p_i (L_j - I) + p_j (L_i - I), sees the
                                        # correction's smooth part (surface, walls, a wave's strain) and not its
                                        # particle-scale noise (docs/benchmarks.md, "Twenty-sixth round")
+    wall_wetness: bool = True          # coupled walls: a virtual particle counts in the fluid's correction (M, the
+                                       # support, grad rho) and momentum sums with its wetness, 0 where the fluid
+                                       # beside it is below it: a ghost above the free surface stands for air, and
+                                       # counted whole it pushed the contact line down and off the wall and held a
+                                       # climbing wave back each period (docs/benchmarks.md, "Twenty-seventh round")
     turbulence: bool = False           # RANS eddy viscosity, Eq. (20)-(24)
     smagorinsky: float = 0.12          # C_s of Eq. (22)
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2
@@ -251,11 +256,11 @@ class Features:
 # the switches that tell the schemes apart; every preset sets all of them, since the Features
 # defaults are the default preset's and a switch left out would follow every change to it
 SCHEME_SWITCHES = ("kernel", "boundary", "continuity_walls", "midpoint_continuity", "density_correction_interval",
-                   "kgc", "reverse_kgc", "ghost_correction", "smoothed_correction", "turbulence", "density_diffusion",
+                   "kgc", "reverse_kgc", "ghost_correction", "smoothed_correction", "wall_wetness", "turbulence", "density_diffusion",
                    "density_diffusion_form", "density_gradient_correction", "artificial_viscosity",
                    "hyperviscosity", "filter_gradient_correction", "wall_dissipation", "bulk_viscosity", "edge_summation")
 _PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", midpoint_continuity=False,
-                    reverse_kgc=False, ghost_correction="same", smoothed_correction=False,
+                    reverse_kgc=False, ghost_correction="same", smoothed_correction=False, wall_wetness=False,
                     density_diffusion_form="hydrostatic", density_gradient_correction="blended",
                     wall_dissipation="full", bulk_viscosity=0.0,
                     hyperviscosity=0.0, filter_gradient_correction="blended", edge_summation=0.0)
@@ -274,11 +279,13 @@ PRESETS: dict[str, dict[str, Any]] = {
     # times less than with alpha = 0.05 and the still tank 2.5-12 times stiller ("Twelfth round").
     # wall_dissipation only acts with alpha: slip, so that --set artificial_viscosity=0.05
     # hyperviscosity=0 gives the default of the eleventh round back. At a baffle's top edge the
-    # density is drawn to its sum (edge_summation; compiled only into a case with a baffle)
+    # density is drawn to its sum (edge_summation; compiled only into a case with a baffle).
+    # A wall row above the fluid beside it stands for air: it counts in the fluid's M and
+    # momentum with its wetness, none (wall_wetness: the contact line, "Twenty-seventh round")
     "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", midpoint_continuity=True,
                        density_correction_interval=0,
                        kgc=False, reverse_kgc=True, ghost_correction="carried", smoothed_correction=False,
-                       turbulence=False, density_diffusion=0.1,
+                       wall_wetness=True, turbulence=False, density_diffusion=0.1,
                        density_diffusion_form="dynamic", density_gradient_correction="blended",
                        artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
                        wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.005),
@@ -288,7 +295,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     "low_dissipation": dict(kernel="cubic_spline", boundary="coupled", continuity_walls="at_rest",
                             midpoint_continuity=False, density_correction_interval=0,
                             kgc=False, reverse_kgc=True, ghost_correction="same", smoothed_correction=False,
-                            turbulence=False, density_diffusion=0.1,
+                            wall_wetness=False, turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", density_gradient_correction="blended",
                             artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
                             wall_dissipation="full", bulk_viscosity=0.0, edge_summation=0.0),
@@ -804,7 +811,7 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
            f"features.boundary: must be coupled or repulsive, got {f.boundary!r}")
     _check(f.interpolation in ("shepard", "mls"),
            f"features.interpolation: must be shepard or mls, got {f.interpolation!r}")
-    for key in ("kgc", "reverse_kgc", "turbulence", "wall_hydrostatic"):
+    for key in ("kgc", "reverse_kgc", "turbulence", "wall_hydrostatic", "wall_wetness"):
         _check(isinstance(getattr(f, key), bool), f"features.{key}: must be on or off, got {getattr(f, key)!r}")
     _check(isinstance(f.density_correction_interval, int) and not isinstance(f.density_correction_interval, bool)
            and 0 <= f.density_correction_interval <= 100000,

@@ -387,18 +387,18 @@ def test_the_filter_leaves_a_linear_flow_alone_at_the_surface(correction):
         assert worst > 1e-2
 
 
-@pytest.mark.parametrize("ghost_correction", ["mirrored", "carried", "same"])
-def test_the_ghost_correction_keeps_the_wall_columns_from_sliding(ghost_correction):
+@pytest.mark.parametrize("ghost_correction, wall_wetness, held",
+                         [("carried", True, True), ("carried", False, False), ("same", True, False)])
+def test_the_ghost_correction_and_the_dry_rows_keep_the_wall_columns_from_sliding(ghost_correction, wall_wetness, held):
     # with L_b = L_i a shear part of L_i turns the ghosts' wall-normal push into a force along the
-    # wall: the columns beside the side walls of a still tank slide (measured: their mean vertical
-    # speed over the second before 2 s is 1.8e-3 sqrt(g H), 4.8e-4 with R L_i R, 6.8e-4 with the
-    # fluid's L carried onto the ghost; the mirror damps the waves 1.6-3.6 times more, at any
-    # resolution, the carried L does not: benchmarks.md, "Twenty-second" and "Twenty-third round").
-    # With the default's dynamic diffusion the slide is faster, and the carried L only slows it
-    # (1.5e-3 against 2.0e-3; 4.9e-4 with the mirror), so this compares the walls on the
-    # renormalised form, where the slide is the ghosts' alone
+    # wall: the columns beside the side walls of a still tank slide (their mean vertical speed over
+    # the second before 2 s: 2.6e-3 sqrt(g H); benchmarks.md, "Twenty-second" and "Twenty-third
+    # round"). The fluid's L carried onto the ghost only slowed it (1.5e-3), while the rows above
+    # the surface counted whole in the fluid's M and momentum: they pushed the top of each column
+    # down and off the wall. Counted with their wetness (0 above the fluid), the column is held:
+    # 7.6e-5 ("Twenty-seventh round")
     case = hydrostatic_case(preset="consistent", dx=0.03, t_end=2.0, ghost_correction=ghost_correction,
-                            density_diffusion_form="renormalised")
+                            wall_wetness=wall_wetness)
     sim = ts.Simulation(case)
     sim.advance_to(1.0)
     speeds = []
@@ -408,8 +408,8 @@ def test_the_ghost_correction_keeps_the_wall_columns_from_sliding(ghost_correcti
         beside = np.minimum(x[:, 0], case.tank.length - x[:, 0]) < case.numerics.dx
         speeds.append(v[beside, 1].mean())
     slide = abs(np.mean(speeds)) / np.sqrt(9.81 * 0.3)
-    if ghost_correction != "same":
-        assert slide < 1e-3
+    if held:
+        assert slide < 3e-4
     else:
         assert slide > 1e-3
 

@@ -174,3 +174,44 @@ def test_the_wave_gauge_reads_the_still_level_on_still_water():
         t, eta = sim.probe(name)
         assert abs(np.mean(eta[t >= 1.0])) < 0.02 * case.numerics.dx
         assert np.abs(eta).max() < 0.05 * case.numerics.dx
+
+
+def test_the_wall_rows_above_the_surface_are_dry_and_those_beside_the_fill_wet():
+    """A virtual particle counts in the fluid's correction and momentum with its wetness, from
+    its fluid-only Shepard sum over the one a full tank gives it (features.wall_wetness). On the
+    still lattice every row within reach of the fluid and below its top row is wet, and every
+    side-wall row above the surface that a full tank reaches is dry."""
+    from taichi_slosh.solver.walls import WETNESS_MIN_SUPPORT
+    dx = 0.03
+    case = hydrostatic_case("consistent", dx=dx, t_end=0.01)
+    sim = ts.Simulation(case)
+    sim.advance_to(0.005)
+    w = sim.solver.walls
+    x, wet, full = w.x.to_numpy(), w.wetness.to_numpy(), w.full_support.to_numpy()
+    fluid = sim.positions()
+    top = fluid[:, 1].max()
+    reach = 2 * case.h_factor * dx
+    near = np.sqrt(((x[:, None, :] - fluid[None, :, :]) ** 2).sum(2)).min(1) < reach
+    below = near & (x[:, 1] < top - 0.25 * dx)
+    side_above = near & (x[:, 1] > top + 0.25 * dx) & (np.abs(w.normal.to_numpy()[:, 0]) > 0.5) \
+        & (full >= WETNESS_MIN_SUPPORT)
+    assert below.sum() > 50 and side_above.sum() >= 4
+    np.testing.assert_allclose(wet[below], 1.0)
+    np.testing.assert_allclose(wet[side_above], 0.0)
+
+
+def test_the_contact_line_stays_put_at_the_start():
+    """At 10 particles across the depth, the still tank's first second moved at 1.7e-2 sqrt(g H):
+    the side walls' rows above the surface, counted whole in the fluid's M and momentum, pushed
+    each contact-line particle down and off the wall. With the rows counted by their wetness
+    (features.wall_wetness) it moves at 1.8e-3 (docs/benchmarks.md, "Twenty-seventh round")."""
+    largest = {}
+    for wet in (False, True):
+        sim = ts.Simulation(hydrostatic_case("consistent", dx=H / 10, t_end=1.0, wall_wetness=wet))
+        speed = 0.0
+        while sim.t < 1.0 - 1e-9:
+            sim.advance_to(min(1.0, sim.t + 0.02))
+            speed = max(speed, np.linalg.norm(sim.velocities(), axis=1).max())
+        largest[wet] = speed / np.sqrt(G * H)
+    assert largest[True] < 5e-3
+    assert largest[False] > 1e-2

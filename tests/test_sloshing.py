@@ -100,3 +100,23 @@ def test_fitted_wave_recovers_the_decay_rate_and_its_viscosity():
     assert decay == pytest.approx(0.37, abs=0.02)
     # amplitude exp(-2 nu k^2 t) for k = pi / L
     assert numerical_viscosity(2 * 1e-3 * (np.pi / 0.3) ** 2, 0.3) == pytest.approx(1e-3, rel=1e-12)
+
+
+def test_the_free_mode_keeps_its_amplitude_where_the_wave_climbs_the_walls():
+    """The first mode at 12 particles across the depth, 6 mm at the walls: the gauge at L/4 keeps
+    0.67 of its first period's amplitude after eight periods. With the walls' rows above the
+    surface counted whole in the fluid's M and momentum (wall_wetness=off), the wave paid to
+    climb past them each period and kept 0.56 (docs/benchmarks.md, "Twenty-seventh round")."""
+    L, H = 0.3, 0.12
+    period = 2 * math.pi / natural_frequency(L, H)
+    kept = {}
+    for wet in (True, False):
+        case = ts.apply_overrides(free_oscillation_case(dx=H / 12, t_end=8 * period, amplitude=0.006),
+                                  settings={"features.wall_wetness": wet})
+        sim = ts.Simulation(case)
+        sim.run()
+        t, eta = sim.probe("gauge")
+        first, last = (np.ptp(eta[(t >= k * period) & (t < (k + 1) * period)]) for k in (0, 7))
+        kept[wet] = last / first
+    assert kept[True] > 0.62
+    assert kept[False] < 0.60

@@ -82,7 +82,7 @@ class GradientCorrection:
         rho_b = w.rho[b]
         if ti.static(self.terms.dynamic_density_gradient):
             rho_b = w.linear_rho[b]
-        self._add(s, w.step_volume(b), x_ib, r2, gw, w.v[b], rho_b, False)
+        self._add(s, w.step_volume(b) * w.counted_share(b), x_ib, r2, gw, w.v[b], rho_b, False)
 
     @ti.func
     def blended_inverse(self, M):

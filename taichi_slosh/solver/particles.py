@@ -27,6 +27,7 @@ class TermSet:
     mirrored_ghost_correction: bool  # ... with a ghost's L_b the mirror image of L_i
     carried_ghost_correction: bool   # ... or the Shepard mean of the fluid's L around the ghost (its mirror with the above)
     smoothed_correction: bool    # ... with L_i the Shepard mean of the fluid's L around i
+    wall_wetness: bool           # a virtual particle counts in the fluid's M and momentum with its wetness
     continuity_walls_at_rest: bool   # the wall's own velocity in the continuity, not Eq. (30)'s
     midpoint_continuity: bool    # the continuity's rate at the step's midpoint (terms.midpoint_continuity)
     density_gradient: bool       # renormalised grad rho, for the delta-SPH term
@@ -64,6 +65,7 @@ class TermSet:
             mirrored_ghost_correction=f.reverse_kgc and coupled and f.ghost_correction in ("mirrored", "carried_mirrored"),
             carried_ghost_correction=f.reverse_kgc and coupled and f.ghost_correction in ("carried", "carried_mirrored"),
             smoothed_correction=f.reverse_kgc and f.smoothed_correction,
+            wall_wetness=coupled and f.wall_wetness,
             continuity_walls_at_rest=f.continuity_walls == "at_rest",
             midpoint_continuity=f.midpoint_continuity,
 

@@ -277,6 +277,6 @@ class _Momentum(_RateTask):
             L_b = w.L[b]
         elif ti.static(rt.terms.mirrored_ghost_correction):
             L_b = physics.mirrored(s.L, w.normal[b])
-        s.acc += rt.pair_acceleration(s, x_ib, r2, grad_w, w.v[b], jump, rho_b, w.inverse_rho[b], w.p[b], w.mass[b],
-                                      s.R, L_b, rt.viscous_reciprocal(s.rho, rho_b, r2, False))
+        s.acc += rt.pair_acceleration(s, x_ib, r2, grad_w, w.v[b], jump, rho_b, w.inverse_rho[b], w.p[b],
+                                      w.mass[b] * w.counted_share(b), s.R, L_b, rt.viscous_reciprocal(s.rho, rho_b, r2, False))
         s.acc += w.repulsion(b, x_ib, r2)

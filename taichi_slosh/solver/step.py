@@ -4,7 +4,7 @@ symplectically:
     v += dt/2 a, x += dt v                       drift      (checks: inside tank, baffles; counts cells)
     re-bin and reorder fluid by cell             sort       (a kept pair list: when it is made anew)
     rho toward sum_j m_j W_ij near an edge       edges      (baffles: corrections.EdgeSummation)
-    virtual particle values from the fluid       walls      (Eq. 29-30)
+    virtual particle values from the fluid       walls      (Eq. 29-30; and each one's wetness)
     one walk per particle, which lists its pairs first pass (... where the list is made anew)
       L_i, grad v, Reynolds stresses              (KGC, turbulence, renormalised diffusion only)
       drho(x, v)                                 (Eq. 5, delta-SPH)

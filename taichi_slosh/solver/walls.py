@@ -29,6 +29,15 @@ from .structs import matrix, struct, vector
 
 REPULSIVE, GHOST = 0, 1
 UNBOUNDED = (-1e30, 1e30)   # a face without ends (the tank's walls)
+# features.wall_wetness: the share of full_tank_support over which a virtual particle's fluid-only
+# Shepard sum takes it from dry to wet (a smoothstep). On the still lattice the row level with the
+# top fluid row reads 0.765 and the first row above the surface 0.235, so the ramp lies between them:
+# a row counts once the fluid beside it has reached its height (benchmarks.md, "Twenty-seventh round")
+WETNESS_RAMP = (0.3, 0.7)
+# ... where full_tank_support is below this, the particle stays wet: a full tank barely reaches it
+# (the second row behind a face: 0.011), and over so small a sum the ratio reads the fill's
+# compression, not its presence (the rows above a plate's top, seen through its face: 0.003)
+WETNESS_MIN_SUPPORT = 0.05
 
 
 # ------------------------------------------------------------------------------ layout
@@ -148,6 +157,60 @@ def place_walls(case: Case, sound_speed: float | None = None) -> WallLayout:
     return layout
 
 
+def full_tank_support(case: Case, layout: WallLayout, kernel, h: float) -> np.ndarray:
+    """Each virtual particle's fluid-only Shepard sum, sum_j V_j W_bj over the fluid it sees
+    (`faces`, a baffle face's ends included), with the tank filled to its lid on the fill's own
+    lattice (the columns of a block as long and as high as the tank): what that sum reads where
+    the particle is wet, the reference of its wetness (features.wall_wetness). Numpy, once; a
+    loop over cells of 2h, not over particles."""
+    from ..settings import FluidBlock
+    from .geometry import column_tops
+    dx, H = case.numerics.dx, case.tank.height
+    xs, sxs, _, floors = column_tops(FluidBlock(height=H), case)
+    points, volumes = [], []
+    for x, sx, floor in zip(xs, sxs, floors):
+        ny, sy = spacing(H - floor, dx)
+        points.append(np.stack([np.full(ny, x), floor + (np.arange(ny) + 0.5) * sy], 1))
+        volumes.append(np.full(ny, sx * sy))
+    points, volumes = np.concatenate(points), np.concatenate(volumes)
+    reach, tolerance = 2.0 * h, 1e-6 * dx
+    cell = lambda q: np.floor(q / reach).astype(np.int64)
+    point_cells = cell(points)
+    by_cell = {}
+    for k, key in enumerate(map(tuple, point_cells)):
+        by_cell.setdefault(key, []).append(k)
+    by_cell = {key: np.array(v) for key, v in by_cell.items()}
+    wall_cells = cell(layout.position)
+    support = np.zeros(len(layout.position))
+    for key in set(map(tuple, wall_cells)):
+        mine = np.flatnonzero((wall_cells == key).all(1))
+        near = [by_cell[(key[0] + a, key[1] + b)] for a in (-1, 0, 1) for b in (-1, 0, 1)
+                if (key[0] + a, key[1] + b) in by_cell]
+        if not near:
+            continue
+        near = np.concatenate(near)
+        xb, n = layout.position[mine], layout.normal[mine]
+        d = points[near][None, :, :] - xb[:, None, :]                 # (walls, points, 2)
+        above = (d * n[:, None, :]).sum(2)
+        seen = above > (layout.depth[mine] - layout.reach[mine])[:, None] - tolerance
+        low, high = layout.extent[mine, 0], layout.extent[mine, 1]
+        ends = high < UNBOUNDED[1]
+        if ends.any():
+            crossing = xb[:, None, :] + (layout.depth[mine][:, None] / np.maximum(above, tolerance))[:, :, None] * d
+            along = np.where((np.abs(n[:, 0]) > 0.5)[:, None], crossing[:, :, 1], crossing[:, :, 0])
+            seen &= ~ends[:, None] | ((along >= low[:, None] - tolerance) & (along <= high[:, None] + tolerance))
+        w = kernel.value_np(np.sqrt((d * d).sum(2)))
+        support[mine] = (np.where(seen, w, 0.0) * volumes[near][None, :]).sum(1)
+    return support
+
+
+@ti.func
+def wetness(share):
+    """0 below WETNESS_RAMP's low end, 1 above its high end, a smoothstep between."""
+    t = ti.min(ti.max((share - WETNESS_RAMP[0]) / (WETNESS_RAMP[1] - WETNESS_RAMP[0]), 0.0), 1.0)
+    return t * t * (3.0 - 2.0 * t)
+
+
 # ------------------------------------------------------------------------------ the model
 WallSums = struct(
     moment=matrix(3, 3),       # MLS: sum V W P P^T with P = (1, x_j - x_b); Shepard: [0, 0] only
@@ -205,6 +268,12 @@ class CoupledWalls:
             self.extent = ti.Vector.field(2, float, m)
             loader.put(self.extent, layout.extent[order])
         loader.fill(self.rho, self.rho0)
+        if terms.wall_wetness:
+            # a ghost above the fluid beside it stands for air (features.wall_wetness)
+            self.wetness = ti.field(float, m)
+            self.full_support = ti.field(float, m)
+            loader.fill(self.wetness, 1.0)
+            loader.put(self.full_support, full_tank_support(case, layout, kernel, self.h)[order])
         # before the momentum pass a ghost carries the fluid's bulk-viscous pressure too, as
         # it carries its pressure (zero normal gradient); without it the wall row met the
         # fluid's zeta drho with none and the released column's ringing was not damped
@@ -264,6 +333,17 @@ class CoupledWalls:
         """m_b / rho_b within the step's passes (after the wall values of the step)."""
         return self.mass[b] * self.inverse_rho[b]
 
+    @ti.func
+    def counted_share(self, b):
+        """How much of virtual b the fluid's correction and momentum sums count: its wetness
+        (features.wall_wetness), or all of it. The continuity counts all of it: it is the rate of
+        sum_j m_j W_ij, and a particle that rises toward the rows above the surface does gain
+        that sum."""
+        share = 1.0
+        if ti.static(self.terms.wall_wetness):
+            share = self.wetness[b]
+        return share
+
     # ---------------------------------------------------------------- force, Eq. (25)-(28)
     @ti.func
     def repulsion(self, b, x_ib, r2):
@@ -296,6 +376,9 @@ class CoupledWalls:
             sums.body_force = rotating_frame_acceleration(xb, ti.Vector.zero(float, DIM),
                                                           ti.Vector(self.centre), frame)
         pairs.each_fluid_around(b, xb, task, sums)
+        if ti.static(self.terms.wall_wetness):
+            if self.full_support[b] >= WETNESS_MIN_SUPPORT:
+                self.wetness[b] = wetness(sums.moment[0, 0] / self.full_support[b])
         if ghost:
             pairs.each_virtual(b, xb, task, sums, False)
         else:
