@@ -204,9 +204,10 @@ class Features:
                                        # particle-scale noise (docs/benchmarks.md, "Twenty-sixth round")
     wall_wetness: bool = True          # coupled walls: a virtual particle counts in the fluid's correction (M, the
                                        # support, grad rho) and momentum sums with its wetness, 0 where the fluid
-                                       # beside it is below it: a ghost above the free surface stands for air, and
-                                       # counted whole it pushed the contact line down and off the wall and held a
-                                       # climbing wave back each period (docs/benchmarks.md, "Twenty-seventh round")
+                                       # beside it is below it and presses on it with no pressure: a ghost above the
+                                       # free surface stands for air, and counted whole it pushed the contact line
+                                       # down and off the wall and held a climbing wave back each period
+                                       # (solver/walls.py; docs/benchmarks.md, "Twenty-seventh round")
     turbulence: bool = False           # RANS eddy viscosity, Eq. (20)-(24)
     smagorinsky: float = 0.12          # C_s of Eq. (22)
     isotropic_coefficient: float = 0.0066  # C_I in k = C_I h^2 |S|^2

@@ -38,6 +38,10 @@ WETNESS_RAMP = (0.3, 0.7)
 # (the second row behind a face: 0.011), and over so small a sum the ratio reads the fill's
 # compression, not its presence (the rows above a plate's top, seen through its face: 0.003)
 WETNESS_MIN_SUPPORT = 0.05
+# ... or wet by its pressure: the fluid's, carried to the row with the body-force term (Adami's
+# p_b before its clip), over rho0 |g| dx, is the row's depth under the fluid in dx (exactly so in
+# still water: +0.5 for the row level with the top fluid row, -0.5 for the first above it)
+WETNESS_DEPTH_RAMP = (-0.25, 0.25)
 
 
 # ------------------------------------------------------------------------------ layout
@@ -205,9 +209,9 @@ def full_tank_support(case: Case, layout: WallLayout, kernel, h: float) -> np.nd
 
 
 @ti.func
-def wetness(share):
-    """0 below WETNESS_RAMP's low end, 1 above its high end, a smoothstep between."""
-    t = ti.min(ti.max((share - WETNESS_RAMP[0]) / (WETNESS_RAMP[1] - WETNESS_RAMP[0]), 0.0), 1.0)
+def wetness(value, low, high):
+    """0 below low, 1 above high, a smoothstep between."""
+    t = ti.min(ti.max((value - low) / (high - low), 0.0), 1.0)
     return t * t * (3.0 - 2.0 * t)
 
 
@@ -376,9 +380,9 @@ class CoupledWalls:
             sums.body_force = rotating_frame_acceleration(xb, ti.Vector.zero(float, DIM),
                                                           ti.Vector(self.centre), frame)
         pairs.each_fluid_around(b, xb, task, sums)
+        fluid_share = 1.0   # the fluid's sum over the full tank's, before the wet repulsive rows join it
         if ti.static(self.terms.wall_wetness):
-            if self.full_support[b] >= WETNESS_MIN_SUPPORT:
-                self.wetness[b] = wetness(sums.moment[0, 0] / self.full_support[b])
+            fluid_share = sums.moment[0, 0] / ti.max(self.full_support[b], 1e-12)
         if ghost:
             pairs.each_virtual(b, xb, task, sums, False)
         else:
@@ -414,6 +418,13 @@ class CoupledWalls:
                 p = scalar
             else:
                 p = physics.gauge_pressure(scalar, self.rho0, self.c2)
+            if ti.static(self.terms.wall_wetness):
+                if self.full_support[b] >= WETNESS_MIN_SUPPORT:
+                    # wet where the fluid reaches the row, or where its pressure, carried to the
+                    # row with the body-force term, says the row lies under the fluid: a jet
+                    # arriving at a dry wall compresses and sees the wall whole
+                    depth = p / (self.rho0 * ti.max(sums.body_force.norm(), 1e-12) * self.dx)
+                    self.wetness[b] = ti.max(wetness(fluid_share, *WETNESS_RAMP), wetness(depth, *WETNESS_DEPTH_RAMP))
             # a wall pushes, it does not pull: with suction, a film running up a wall is drawn
             # through the gaps of the repulsive row (measured in the pitch case)
             if ti.static(self.terms.dynamic_density_gradient):
