@@ -178,9 +178,10 @@ def test_the_wave_gauge_reads_the_still_level_on_still_water():
 
 def test_the_wall_rows_above_the_surface_are_dry_and_those_beside_the_fill_wet():
     """A virtual particle counts in the fluid's correction and momentum with its wetness, from
-    its fluid-only Shepard sum over the one a full tank gives it (features.wall_wetness). On the
-    still lattice every row within reach of the fluid and below its top row is wet, and every
-    side-wall row above the surface that a full tank reaches is dry."""
+    its fluid-only Shepard sum over the one a full tank gives it, or from its depth under the
+    fluid that the carried pressure says (features.wall_wetness). On the still lattice every row
+    within reach of the fluid and below its top row is wet, and every side-wall row above the
+    surface that a full tank reaches is dry."""
     from taichi_slosh.solver.walls import WETNESS_MIN_SUPPORT
     dx = 0.03
     case = hydrostatic_case("consistent", dx=dx, t_end=0.01)

@@ -166,16 +166,17 @@ def full_tank_support(case: Case, layout: WallLayout, kernel, h: float) -> np.nd
     (`faces`, a baffle face's ends included), with the tank filled to its lid on the fill's own
     lattice (the columns of a block as long and as high as the tank): what that sum reads where
     the particle is wet, the reference of its wetness (features.wall_wetness). Numpy, once; a
-    loop over cells of 2h, not over particles."""
+    loop over cells of 2h, not over particles. Its visibility test is `faces`, in numpy: a
+    change to one is a change to the other."""
     from ..settings import FluidBlock
     from .geometry import column_tops
     dx, H = case.numerics.dx, case.tank.height
     xs, sxs, _, floors = column_tops(FluidBlock(height=H), case)
     points, volumes = [], []
     for x, sx, floor in zip(xs, sxs, floors):
-        ny, sy = spacing(H - floor, dx)
-        points.append(np.stack([np.full(ny, x), floor + (np.arange(ny) + 0.5) * sy], 1))
-        volumes.append(np.full(ny, sx * sy))
+        ys, sy, _ = column_rows(H - floor, dx, case.fluid.gravity, None)   # uncompressed, as place_fluid's
+        points.append(np.stack([np.full(len(ys), x), floor + ys], 1))
+        volumes.append(np.full(len(ys), sx * sy))
     points, volumes = np.concatenate(points), np.concatenate(volumes)
     reach, tolerance = 2.0 * h, 1e-6 * dx
     cell = lambda q: np.floor(q / reach).astype(np.int64)
@@ -291,7 +292,8 @@ class CoupledWalls:
         between the face's ends. Without it a particle passing over a plate's top saw the whole
         of one side's rows and then at once the other's, and the densities there left the
         spacing (baffle_d30: consistency p99 26%); beside a thick baffle's top corner, the top's
-        rows and the side's stood in the same place (+6% of mass)."""
+        rows and the side's stood in the same place (+6% of mass). full_tank_support applies
+        the same test in numpy."""
         above = (x - self.x[b]).dot(self.normal[b])
         seen = above > self.depth[b] - self.reach[b] - self.face_tolerance
         if ti.static(self.has_ends):
