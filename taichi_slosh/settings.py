@@ -182,6 +182,12 @@ class Features:
     kernel: str = "wendland_c2"        # the smoothing kernel, support 2h: "wendland_c2" | "cubic_spline" (solver/kernel.py)
     boundary: str = "coupled"          # "coupled" (repulsive + ghost, Eq. 25-30) | "repulsive"
     interpolation: str = "shepard"     # virtual-particle values: "shepard" | "mls"
+    wall_repulsion: str = "flat"       # Eq. (25)-(28)'s force of the repulsive row: "radial" (the paper's, from each
+                                       # particle along x_ib: a wall of bumps, one under each column of the fluid,
+                                       # that pushes a particle resting on one sideways) | "flat" (the same force
+                                       # on the distance to the row along the wall's normal, shared between the
+                                       # row's particles by a hat of width dx: a flat wall, which pushes only
+                                       # along its normal; solver/walls.py, docs/benchmarks.md, "Twenty-ninth round")
     wall_hydrostatic: bool = True      # body-force term in the ghost pressure (Adami 2012)
     continuity_walls: str = "at_rest"  # wall velocity in the continuity: "at_rest" (the wall's) | "mirrored" (Eq. 30)
     midpoint_continuity: bool = True   # Eq. (5)'s rate at the step's midpoint, so the density follows sum_j m_j W_ij
@@ -256,11 +262,11 @@ class Features:
 
 # the switches that tell the schemes apart; every preset sets all of them, since the Features
 # defaults are the default preset's and a switch left out would follow every change to it
-SCHEME_SWITCHES = ("kernel", "boundary", "continuity_walls", "midpoint_continuity", "density_correction_interval",
+SCHEME_SWITCHES = ("kernel", "boundary", "wall_repulsion", "continuity_walls", "midpoint_continuity", "density_correction_interval",
                    "kgc", "reverse_kgc", "ghost_correction", "smoothed_correction", "wall_wetness", "turbulence", "density_diffusion",
                    "density_diffusion_form", "density_gradient_correction", "artificial_viscosity",
                    "hyperviscosity", "filter_gradient_correction", "wall_dissipation", "bulk_viscosity", "edge_summation")
-_PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", continuity_walls="mirrored", midpoint_continuity=False,
+_PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", wall_repulsion="radial", continuity_walls="mirrored", midpoint_continuity=False,
                     reverse_kgc=False, ghost_correction="same", smoothed_correction=False, wall_wetness=False,
                     density_diffusion_form="hydrostatic", density_gradient_correction="blended",
                     wall_dissipation="full", bulk_viscosity=0.0,
@@ -282,8 +288,11 @@ PRESETS: dict[str, dict[str, Any]] = {
     # hyperviscosity=0 gives the default of the eleventh round back. At a baffle's top edge the
     # density is drawn to its sum (edge_summation; compiled only into a case with a baffle).
     # A wall row above the fluid beside it stands for air: it counts in the fluid's M and
-    # momentum with its wetness, none (wall_wetness: the contact line, "Twenty-seventh round")
-    "consistent": dict(kernel="wendland_c2", boundary="coupled", continuity_walls="at_rest", midpoint_continuity=True,
+    # momentum with its wetness, none (wall_wetness: the contact line, "Twenty-seventh round").
+    # The repulsive row is a flat wall that pushes along its normal only: the paper's radial
+    # force from each of its particles let the still tank's bottom row slide (wall_repulsion,
+    # "Twenty-ninth round")
+    "consistent": dict(kernel="wendland_c2", boundary="coupled", wall_repulsion="flat", continuity_walls="at_rest", midpoint_continuity=True,
                        density_correction_interval=0,
                        kgc=False, reverse_kgc=True, ghost_correction="carried", smoothed_correction=False,
                        wall_wetness=True, turbulence=False, density_diffusion=0.1,
@@ -293,7 +302,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
-    "low_dissipation": dict(kernel="cubic_spline", boundary="coupled", continuity_walls="at_rest",
+    "low_dissipation": dict(kernel="cubic_spline", boundary="coupled", wall_repulsion="radial", continuity_walls="at_rest",
                             midpoint_continuity=False, density_correction_interval=0,
                             kgc=False, reverse_kgc=True, ghost_correction="same", smoothed_correction=False,
                             wall_wetness=False, turbulence=False, density_diffusion=0.1,
@@ -841,6 +850,8 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _fraction_range(f.artificial_viscosity, "features.artificial_viscosity", 0.0, 1.0)
     _check(f.viscosity_jump in ("plain", "reconstructed"),
            f"features.viscosity_jump: must be plain or reconstructed, got {f.viscosity_jump!r}")
+    _check(f.wall_repulsion in ("radial", "flat"),
+           f"features.wall_repulsion: must be radial or flat, got {f.wall_repulsion!r}")
     _check(f.wall_dissipation in ("full", "slip", "normal"),
            f"features.wall_dissipation: must be full, slip or normal, got {f.wall_dissipation!r}")
     _fraction_range(f.riemann_limiter, "features.riemann_limiter", 0.0, 10.0)

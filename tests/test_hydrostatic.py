@@ -161,6 +161,46 @@ def test_the_default_holds_the_bottom_rows_of_a_fine_still_tank():
         assert np.sqrt(np.mean(v[in_row, 0] ** 2)) < 3e-4, row
 
 
+def _row_sliding_stiffness(sim, dx, row):
+    """d a_x / d delta, in g / dx, of a patch of one fluid row (0: the bottom one) of the still
+    start shifted sideways by delta, over the patch's middle: the solver's own version of
+    kernel.row_sliding_stiffness, walls and correction included. Negative: the row is held."""
+    f = sim.solver.fluid
+    pid = f.pid.to_numpy()
+    x = sim.positions()   # by particle id, as pid numbers them
+    v, rho = sim.velocities(), sim.densities()
+    L = x[:, 0].max() + x[:, 0].min()
+    in_row = np.abs(x[:, 1] - x[:, 1].min() - row * dx) < 0.5 * dx
+    patch = in_row & (np.abs(x[:, 0] - L / 2) < 0.25 * L)
+    middle = in_row & (np.abs(x[:, 0] - L / 2) < 0.25 * L - 4 * dx)
+    delta = 1e-2 * dx
+    def acceleration(shift):
+        for name, a in (("x", x + np.where(patch[:, None], [shift, 0.0], 0.0)), ("v", v), ("rho", rho)):
+            getattr(f, name).from_numpy(a[pid])
+        sim.refresh()
+        return f.acc.to_numpy()[np.argsort(pid)]
+    a_plus, a_minus = acceleration(delta), acceleration(-delta)
+    return (a_plus - a_minus)[middle, 0].mean() / (2 * delta) * dx / G
+
+
+@pytest.mark.parametrize("repulsion, held", [("flat", True), ("radial", False)])
+def test_the_wall_holds_the_bottom_row_as_the_fluid_holds_its_rows(repulsion, held):
+    """Eq. (25)'s radial repulsion makes each particle of the wall's row a bump under a column of
+    the fluid. At 40 particles across the depth the bottom row, pressed onto them by the
+    hydrostatic compression, was held against sliding along the bottom at -0.004 g / dx, against
+    -0.08 for the row above it: a still tank's bottom row slipped along the bottom after 20-30 s
+    at 40-80 rows. The flat repulsion (features.wall_repulsion) pushes along the wall's normal
+    only, and the bottom row is held at -0.11 (docs/benchmarks.md, "Twenty-ninth round")."""
+    dx = H / 40
+    sim = ts.Simulation(hydrostatic_case("consistent", dx=dx, t_end=0.1, wall_repulsion=repulsion))
+    bottom, above = _row_sliding_stiffness(sim, dx, 0), _row_sliding_stiffness(sim, dx, 1)
+    assert above < -0.05
+    if held:
+        assert bottom < 0.7 * above
+    else:
+        assert bottom > 0.2 * above
+
+
 def test_the_wave_gauge_reads_the_still_level_on_still_water():
     """At 10 particles across the depth, the default's gauge on still water reads within 0.02 dx
     of zero over 1-1.5 s, at mid-tank and at a quarter (the accuracy issue measured -7 mm, 0.12 dx,

@@ -20,6 +20,7 @@ class TermSet:
     out with ti.static."""
     ghost_layers: bool           # coupled SBT: ghost rows behind the repulsive row (Eq. 29-30)
     mls_walls: bool              # MLS instead of Shepard for virtual values
+    flat_repulsion: bool         # the repulsive row pushes along its normal only (features.wall_repulsion)
     wall_hydrostatic: bool       # body-force term in the ghost pressure
     density_correction: bool     # Shepard re-normalisation (Eq. 10-11)
     kgc: bool                    # kernel gradient correction (Eq. 16-17), L_i in pressure and continuity
@@ -58,6 +59,7 @@ class TermSet:
         return cls(
             ghost_layers=coupled,
             mls_walls=f.interpolation == "mls",
+            flat_repulsion=f.wall_repulsion == "flat",
             wall_hydrostatic=coupled and f.wall_hydrostatic,
             density_correction=f.density_correction_interval > 0,
             kgc=f.kgc,

@@ -354,10 +354,26 @@ class CoupledWalls:
     @ti.func
     def repulsion(self, b, x_ib, r2):
         """Acceleration of a fluid particle at x_ib (|x_ib|^2 = r2) from virtual b: the soft
-        force of a repulsive particle, nothing from a ghost."""
+        force of a repulsive particle, nothing from a ghost. Radial (the paper's), each particle
+        of the row is a bump: the fluid's columns stand on them, and a particle pressed onto
+        one is pushed sideways at d F_x / d x = F / r. At the bottom of a still tank that took
+        95% of the hold the pressure pair has on the bottom row's sliding, which then slipped
+        along the bottom at 40-80 rows of depth. Flat: the force is taken on the distance d to
+        the row along its normal n and shared by the hat max(1 - t / dx, 0) of the offset t
+        along the row, which sums to one over a row at the spacing: a flat wall, the force
+        F(d) n, with nothing along it (docs/benchmarks.md, "Twenty-ninth round")."""
         force = ti.Vector.zero(float, DIM)
         if self.kind[b] == REPULSIVE:
-            force = repulsive_force(x_ib, ti.sqrt(r2), self.h, self.dx, self.c2)
+            if ti.static(self.terms.flat_repulsion):
+                n = self.normal[b]
+                d = x_ib.dot(n)
+                along = ti.sqrt(ti.max(r2 - d * d, 0.0))
+                share = ti.max(1.0 - along / self.dx, 0.0)
+                # behind the row (d < 0) it still pushes into the fluid
+                d = ti.max(ti.abs(d), 1e-3 * self.dx)
+                force = share * repulsive_force(d * n, d, self.h, self.dx, self.c2)
+            else:
+                force = repulsive_force(x_ib, ti.sqrt(r2), self.h, self.dx, self.c2)
         return force
 
     # ---------------------------------------------------------------- values, Eq. (29)-(30)
