@@ -357,7 +357,7 @@ class CoupledWalls:
         force of a repulsive particle, nothing from a ghost. Radial (the paper's), each particle
         of the row is a bump: the fluid's columns stand on them, and a particle pressed onto
         one is pushed sideways at d F_x / d x = F / r. At the bottom of a still tank that took
-        95% of the hold the pressure pair has on the bottom row's sliding, which then slipped
+        96-99% of the hold the pressure pair has on the bottom row's sliding, which then slipped
         along the bottom at 40-80 rows of depth. Flat: the force is taken on the distance d to
         the row along its normal n and shared by the hat max(1 - t / dx, 0) of the offset t
         along the row, which sums to one over a row at the spacing: a flat wall, the force
