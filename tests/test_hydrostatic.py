@@ -166,7 +166,6 @@ def _row_sliding_stiffness(sim, dx, row):
     start shifted sideways by delta, over the patch's middle: the solver's own version of
     kernel.row_sliding_stiffness, walls and correction included. Negative: the row is held."""
     f = sim.solver.fluid
-    pid = f.pid.to_numpy()
     x = sim.positions()   # by particle id, as pid numbers them
     v, rho = sim.velocities(), sim.densities()
     L = x[:, 0].max() + x[:, 0].min()
@@ -175,11 +174,13 @@ def _row_sliding_stiffness(sim, dx, row):
     middle = in_row & (np.abs(x[:, 0] - L / 2) < 0.25 * L - 4 * dx)
     delta = 1e-2 * dx
     def acceleration(shift):
+        pid = f.pid.to_numpy()   # each refresh may reorder the particles by cell
         for name, a in (("x", x + np.where(patch[:, None], [shift, 0.0], 0.0)), ("v", v), ("rho", rho)):
             getattr(f, name).from_numpy(a[pid])
         sim.refresh()
-        return f.acc.to_numpy()[np.argsort(pid)]
+        return sim.solver.fluid.acc.to_numpy()[np.argsort(f.pid.to_numpy())]
     a_plus, a_minus = acceleration(delta), acceleration(-delta)
+    acceleration(0.0)   # the start back, for the next row
     return (a_plus - a_minus)[middle, 0].mean() / (2 * delta) * dx / G
 
 
