@@ -178,7 +178,7 @@ def _row_sliding_stiffness(sim, dx, row):
         for name, a in (("x", x + np.where(patch[:, None], [shift, 0.0], 0.0)), ("v", v), ("rho", rho)):
             getattr(f, name).from_numpy(a[pid])
         sim.refresh()
-        return sim.solver.fluid.acc.to_numpy()[np.argsort(f.pid.to_numpy())]
+        return f.acc.to_numpy()[np.argsort(f.pid.to_numpy())]
     a_plus, a_minus = acceleration(delta), acceleration(-delta)
     acceleration(0.0)   # the start back, for the next row
     return (a_plus - a_minus)[middle, 0].mean() / (2 * delta) * dx / G

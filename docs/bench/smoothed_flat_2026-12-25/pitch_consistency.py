@@ -1,4 +1,6 @@
-import sys, numpy as np, taichi_slosh as ts
+"""The registry's `pitch` to its t_end with and without the smoothed correction: the density consistency's
+p99 (%) every 0.25 s. usage: pitch_consistency.py"""
+import taichi_slosh as ts
 for sm in (True, False):
     case = ts.apply_overrides(ts.load_case("pitch"), settings={"features.smoothed_correction": sm, "numerics.snapshot_interval": 0.0})
     sim = ts.Simulation(case); out = []

@@ -1,8 +1,11 @@
-import math, sys, numpy as np
-sys.path.insert(0, "/work/main/tests")
+"""The wetness test's free mode (n = 12, 6 mm, eight periods) with and without the smoothed correction:
+the gauge's range in period 8 over period 1, wet and with the wall rows counted whole.
+usage: wetness_contrast.py (from the repository root or anywhere: the tests' helpers are found from here)"""
+import math, os, sys
+import numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tests"))
 import taichi_slosh as ts
 from taichi_slosh.theory import natural_frequency
-
 from helpers import free_oscillation_case
 L, H = 0.3, 0.12
 period = 2 * math.pi / natural_frequency(L, H)
