@@ -195,6 +195,10 @@ class Features:
                                        # a wave's strain (solver/terms.py; benchmarks.md, "Eighteenth round")
     density_correction_interval: int = 0  # steps between Shepard re-normalisations (Eq. 10-11); 0: off
     kgc: bool = False                  # the paper's kernel gradient correction, Eq. (16)-(17)
+    kgc_continuity: bool = False       # ... in the continuity too, L_i : sum_j m_j v_ij (x) grad W. The paper does not say
+                                       # which equations take the corrected gradient; in the continuity it makes the rate
+                                       # no longer that of sum_j m_j W_ij, and the volumes leave the spacing: `improved` with it
+                                       # sank 0.9 dx in 10 s of surge_t13 at dx = 0.04, 1.8 dx at 0.02 (benchmarks.md, "Thirty-first round")
     kgc_min_det: float = 0.2           # below this det(L^-1) (a splash), the plain gradient (the paper's KGC), and
                                        # the blended L in the diffusion's grad rho (density_gradient_correction)
     kgc_min_support: float = 0.95      # pressure, continuity: L_i only where sum_j V_j W_ij >= this
@@ -263,7 +267,7 @@ class Features:
 # the switches that tell the schemes apart; every preset sets all of them, since the Features
 # defaults are the default preset's and a switch left out would follow every change to it
 SCHEME_SWITCHES = ("kernel", "boundary", "wall_repulsion", "continuity_walls", "midpoint_continuity", "density_correction_interval",
-                   "kgc", "reverse_kgc", "ghost_correction", "smoothed_correction", "wall_wetness", "turbulence", "density_diffusion",
+                   "kgc", "kgc_continuity", "reverse_kgc", "ghost_correction", "smoothed_correction", "wall_wetness", "turbulence", "density_diffusion",
                    "density_diffusion_form", "density_gradient_correction", "artificial_viscosity",
                    "hyperviscosity", "filter_gradient_correction", "wall_dissipation", "bulk_viscosity", "edge_summation")
 _PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", wall_repulsion="radial", continuity_walls="mirrored", midpoint_continuity=False,
@@ -294,7 +298,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     # "Twenty-ninth round")
     "consistent": dict(kernel="wendland_c2", boundary="coupled", wall_repulsion="flat", continuity_walls="at_rest", midpoint_continuity=True,
                        density_correction_interval=0,
-                       kgc=False, reverse_kgc=True, ghost_correction="carried", smoothed_correction=False,
+                       kgc=False, kgc_continuity=False, reverse_kgc=True, ghost_correction="carried", smoothed_correction=False,
                        wall_wetness=True, turbulence=False, density_diffusion=0.1,
                        density_diffusion_form="dynamic", density_gradient_correction="blended",
                        artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
@@ -304,19 +308,23 @@ PRESETS: dict[str, dict[str, Any]] = {
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
     "low_dissipation": dict(kernel="cubic_spline", boundary="coupled", wall_repulsion="radial", continuity_walls="at_rest",
                             midpoint_continuity=False, density_correction_interval=0,
-                            kgc=False, reverse_kgc=True, ghost_correction="same", smoothed_correction=False,
+                            kgc=False, kgc_continuity=False, reverse_kgc=True, ghost_correction="same", smoothed_correction=False,
                             wall_wetness=False, turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", density_gradient_correction="blended",
                             artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
                             wall_dissipation="full", bulk_viscosity=0.0, edge_summation=0.0),
     # the paper's baseline: simple repulsive boundary, no corrections, no turbulence
-    "traditional": dict(_PAPER_WALLS, boundary="repulsive", density_correction_interval=0, kgc=False,
+    "traditional": dict(_PAPER_WALLS, boundary="repulsive", density_correction_interval=0, kgc=False, kgc_continuity=False,
                         turbulence=False, density_diffusion=0.0, artificial_viscosity=0.02),
-    # the paper's method: all four of its improvements
-    "improved": dict(_PAPER_WALLS, density_correction_interval=30, kgc=True,
-                     turbulence=True, density_diffusion=0.0, artificial_viscosity=0.0),
+    # the paper's method: all four of its improvements. Where the paper leaves a gap, the reading
+    # that keeps the volumes tied to the spacing: KGC in the momentum only, and the walls' own
+    # velocity in the continuity (Eq. 30's mirror is for the momentum). As printed, with
+    # --set kgc_continuity=on --set continuity_walls=mirrored, the fill sinks 0.9-1.8 dx in 10 s of
+    # surge_t13 at n = 15-30 with consistency p99 35-37% (docs/benchmarks.md, "Thirty-first round")
+    "improved": dict(_PAPER_WALLS, continuity_walls="at_rest", density_correction_interval=30, kgc=True,
+                     kgc_continuity=False, turbulence=True, density_diffusion=0.0, artificial_viscosity=0.0),
     # the coupled walls with delta-SPH density diffusion instead of periodic re-normalisation
-    "delta": dict(_PAPER_WALLS, density_correction_interval=0, kgc=False,
+    "delta": dict(_PAPER_WALLS, density_correction_interval=0, kgc=False, kgc_continuity=False,
                   turbulence=False, density_diffusion=0.1, artificial_viscosity=0.01),
 }
 DEFAULT_PRESET = "consistent"
@@ -821,7 +829,7 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
            f"features.boundary: must be coupled or repulsive, got {f.boundary!r}")
     _check(f.interpolation in ("shepard", "mls"),
            f"features.interpolation: must be shepard or mls, got {f.interpolation!r}")
-    for key in ("kgc", "reverse_kgc", "turbulence", "wall_hydrostatic", "wall_wetness"):
+    for key in ("kgc", "kgc_continuity", "reverse_kgc", "turbulence", "wall_hydrostatic", "wall_wetness"):
         _check(isinstance(getattr(f, key), bool), f"features.{key}: must be on or off, got {getattr(f, key)!r}")
     _check(isinstance(f.density_correction_interval, int) and not isinstance(f.density_correction_interval, bool)
            and 0 <= f.density_correction_interval <= 100000,

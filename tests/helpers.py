@@ -19,12 +19,12 @@ def free_oscillation_case(dx=0.005, t_end=2.7, amplitude=0.003):
                 numerics=Numerics(dx=dx, t_end=t_end, probe_interval=0.005, snapshot_interval=0.0))
 
 
-def surge_case(dx=0.04, t_end=0.6, preset="improved"):
+def surge_case(dx=0.04, t_end=0.6, preset="improved", **settings):
     case = Case(name="surge_small", tank=Tank(1.73, 1.15), fluid_blocks=[FluidBlock(height=0.6)],
                 motion=Motion(surge=Harmonic(0.032, 1.5, 1.5707963267948966)),
                 probes=[Probe("gauge", "wave_gauge", 0.05), Probe("wall", "pressure", 0.0, 0.3)],
                 numerics=Numerics(dx=dx, t_end=t_end, snapshot_interval=0.0))
-    return apply_overrides(case, preset=preset)
+    return apply_overrides(case, preset=preset, settings=settings)
 
 
 def baffle_case(dx=0.04, t_end=0.5, x=0.865, thickness=0.0, moving=False, preset="consistent"):

@@ -181,11 +181,17 @@ def test_default_keeps_pitch_pressures_clean_and_consistent():
     assert noise < 0.3 * 327.0
 
 
+# the paper's equations as printed, where `improved` reads two gaps otherwise: its KGC in the
+# continuity too, and Eq. (30)'s mirrored wall velocity there
+PAPER_AS_PRINTED = {"kgc_continuity": True, "continuity_walls": "mirrored"}
+
+
 def test_default_keeps_the_densities_tied_to_the_spacing_in_a_surge():
-    # 3 s of the 1.73 m surge at 15 particles across: consistency p99 1.2% (improved: 9.3%),
-    # centre of mass within 0.2 dx of its start
-    for preset, bound in (("consistent", 0.03), ("improved", None)):
-        sim = ts.Simulation(surge_case(dx=0.04, t_end=3.0, preset=preset))
+    # 3 s of the 1.73 m surge at 15 particles across: consistency p99 1.3% with the default, 0.8%
+    # with `improved` and 12% with the paper's equations as printed (measured); the centre of
+    # mass within 0.2 dx of its start
+    for preset, settings, bound in (("consistent", {}, 0.03), ("improved", {}, 0.03), ("improved", PAPER_AS_PRINTED, None)):
+        sim = ts.Simulation(surge_case(dx=0.04, t_end=3.0, preset=preset, **settings))
         sim.run()
         p99 = sim.density_consistency()["p99"]
         if bound is None:

@@ -23,7 +23,8 @@ class TermSet:
     flat_repulsion: bool         # the repulsive row pushes along its normal only (features.wall_repulsion)
     wall_hydrostatic: bool       # body-force term in the ghost pressure
     density_correction: bool     # Shepard re-normalisation (Eq. 10-11)
-    kgc: bool                    # kernel gradient correction (Eq. 16-17), L_i in pressure and continuity
+    kgc: bool                    # kernel gradient correction (Eq. 16-17), L_i in the pressure (and the Reynolds stresses)
+    kgc_continuity: bool         # ... and in the continuity
     reverse_kgc: bool            # the conservative pressure pair (p_i L_j + p_j L_i)
     mirrored_ghost_correction: bool  # ... with a ghost's L_b the mirror image of L_i
     carried_ghost_correction: bool   # ... or the Shepard mean of the fluid's L around the ghost (its mirror with the above)
@@ -63,6 +64,7 @@ class TermSet:
             wall_hydrostatic=coupled and f.wall_hydrostatic,
             density_correction=f.density_correction_interval > 0,
             kgc=f.kgc,
+            kgc_continuity=f.kgc and f.kgc_continuity,
             reverse_kgc=f.reverse_kgc,
             mirrored_ghost_correction=f.reverse_kgc and coupled and f.ghost_correction in ("mirrored", "carried_mirrored"),
             carried_ghost_correction=f.reverse_kgc and coupled and f.ghost_correction in ("carried", "carried_mirrored"),

@@ -97,13 +97,14 @@ class Rates:
 
     @ti.func
     def continuity_finish(self, i, s: ti.template()):
-        """drho_i; with the paper's KGC, L_i (known only once this walk is done) applied to
-        the summed rate. The reverse KGC corrects the momentum only: an uncorrected
+        """drho_i; with the paper's KGC in the continuity (kgc_continuity), L_i (known only once
+        this walk is done) applied to the summed rate. The reverse KGC, and `improved`'s KGC,
+        correct the momentum only: an uncorrected
         continuity is the rate of sum_j m_j W_ij, which keeps the volumes tied to the spacing
         (with L_j: -77 mm drift of the centre of mass over 10 s of surge_t13 at dx = 0.04,
         against +7 mm)."""
         drho = s.drho
-        if ti.static(self.terms.kgc):
+        if ti.static(self.terms.kgc_continuity):
             drho += (self.corrections.bulk(i) * s.C).sum()
         self.fluid_set.drho[i] = drho
 
@@ -139,7 +140,7 @@ class Rates:
     def add_continuity(self, s: ti.template(), m_j, v_ij, x_ij, r2, grad_w, moves: ti.template()):
         """moves: x_ij moved by dt v_ij over the step (a fluid pair; a wall pair with the wall's
         own velocity), so the midpoint continuity applies."""
-        if ti.static(self.terms.kgc):
+        if ti.static(self.terms.kgc_continuity):
             s.C += m_j * v_ij.outer_product(grad_w)
         else:
             s.drho += physics.continuity_rate(m_j, v_ij, grad_w)
