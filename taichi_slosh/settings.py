@@ -320,7 +320,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     # that keeps the volumes tied to the spacing: KGC in the momentum only, and the walls' own
     # velocity in the continuity (Eq. 30's mirror is for the momentum). As printed, with
     # --set kgc_continuity=on --set continuity_walls=mirrored, the fill sinks 0.9-1.8 dx in 10 s of
-    # surge_t13 at n = 15-30 with consistency p99 35-37% (docs/benchmarks.md, "Thirty-first round")
+    # surge_t13 at n = 15-30 with consistency p99 35-38% (docs/benchmarks.md, "Thirty-first round")
     "improved": dict(_PAPER_WALLS, continuity_walls="at_rest", density_correction_interval=30, kgc=True,
                      kgc_continuity=False, turbulence=True, density_diffusion=0.0, artificial_viscosity=0.0),
     # the coupled walls with delta-SPH density diffusion instead of periodic re-normalisation

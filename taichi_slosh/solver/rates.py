@@ -98,11 +98,10 @@ class Rates:
     @ti.func
     def continuity_finish(self, i, s: ti.template()):
         """drho_i; with the paper's KGC in the continuity (kgc_continuity), L_i (known only once
-        this walk is done) applied to the summed rate. The reverse KGC, and `improved`'s KGC,
-        correct the momentum only: an uncorrected
-        continuity is the rate of sum_j m_j W_ij, which keeps the volumes tied to the spacing
-        (with L_j: -77 mm drift of the centre of mass over 10 s of surge_t13 at dx = 0.04,
-        against +7 mm)."""
+        this walk is done) applied to the summed rate. The reverse KGC and `improved`'s KGC
+        correct the momentum only: an uncorrected continuity is the rate of sum_j m_j W_ij,
+        which keeps the volumes tied to the spacing (with L_j: -77 mm drift of the centre of
+        mass over 10 s of surge_t13 at dx = 0.04, against +7 mm)."""
         drho = s.drho
         if ti.static(self.terms.kgc_continuity):
             drho += (self.corrections.bulk(i) * s.C).sum()
