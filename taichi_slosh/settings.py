@@ -242,6 +242,11 @@ class Features:
                                        # leaves alone: "blended" (the reverse KGC's L, short by about a fifth at the
                                        # surface, where the filter then damps the wave) | "inverse" (M^-1 of the
                                        # fluid's own support wherever det M > kgc_min_det)
+    vorticity_viscosity: float = 0.01  # beta: a viscosity nu = beta h c on the vorticity alone (the inertial frame's),
+                                       # from the dissipation nu/2 sum_i m_i w_i^2 with w_i the corrected curl of v over
+                                       # the fluid. A wave has none, so it feels this only through the sums' error; the
+                                       # still tank's slow circulation at n = 80 is vorticity (benchmarks.md, "Thirty-second
+                                       # round"); 0: off
     riemann_limiter: float = 0.0       # eta of the low-dissipation Riemann limiter (Zhang, Hu & Adams 2017, about 3); 0: off
     bulk_viscosity: float = 1.5        # beta: the momentum sees p + zeta drho/dt, zeta = beta h c, a bulk viscosity that
                                        # damps compression only: the fill's acoustic modes, which the artificial c of
@@ -269,12 +274,13 @@ class Features:
 SCHEME_SWITCHES = ("kernel", "boundary", "wall_repulsion", "continuity_walls", "midpoint_continuity", "density_correction_interval",
                    "kgc", "kgc_continuity", "reverse_kgc", "ghost_correction", "smoothed_correction", "wall_wetness", "turbulence", "density_diffusion",
                    "density_diffusion_form", "density_gradient_correction", "artificial_viscosity",
-                   "hyperviscosity", "filter_gradient_correction", "wall_dissipation", "bulk_viscosity", "edge_summation")
+                   "hyperviscosity", "filter_gradient_correction", "vorticity_viscosity", "wall_dissipation", "bulk_viscosity",
+                   "edge_summation")
 _PAPER_WALLS = dict(kernel="cubic_spline", boundary="coupled", wall_repulsion="radial", continuity_walls="mirrored", midpoint_continuity=False,
                     reverse_kgc=False, ghost_correction="same", smoothed_correction=False, wall_wetness=False,
                     density_diffusion_form="hydrostatic", density_gradient_correction="blended",
                     wall_dissipation="full", bulk_viscosity=0.0,
-                    hyperviscosity=0.0, filter_gradient_correction="blended", edge_summation=0.0)
+                    hyperviscosity=0.0, filter_gradient_correction="blended", vorticity_viscosity=0.0, edge_summation=0.0)
 PRESETS: dict[str, dict[str, Any]] = {
     # consistent and conservative (the default): the antisymmetric reverse-KGC pressure term,
     # with the ghosts' L_b carried from the fluid beside them as their p and v are, so that
@@ -295,14 +301,16 @@ PRESETS: dict[str, dict[str, Any]] = {
     # momentum with its wetness, none (wall_wetness: the contact line, "Twenty-seventh round").
     # The repulsive row is a flat wall that pushes along its normal only: the paper's radial
     # force from each of its particles let the still tank's bottom row slide (wall_repulsion,
-    # "Twenty-ninth round")
+    # "Twenty-ninth round"). A viscosity on the vorticity alone, 0.01 h c: the reverse KGC's
+    # non-conservative work drives a slow circulation of cells in a deep still fill, which a
+    # wave, having no vorticity, does not share (vorticity_viscosity, "Thirty-second round")
     "consistent": dict(kernel="wendland_c2", boundary="coupled", wall_repulsion="flat", continuity_walls="at_rest", midpoint_continuity=True,
                        density_correction_interval=0,
                        kgc=False, kgc_continuity=False, reverse_kgc=True, ghost_correction="carried", smoothed_correction=False,
                        wall_wetness=True, turbulence=False, density_diffusion=0.1,
                        density_diffusion_form="dynamic", density_gradient_correction="blended",
                        artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
-                       wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.005),
+                       vorticity_viscosity=0.01, wall_dissipation="slip", bulk_viscosity=1.5, edge_summation=0.005),
     # `consistent` with a (k h)^4 noise filter instead of Monaghan's alpha: waves are damped half
     # as much and the still tank stays still to n = 20, but periods are 1.1-1.3% long below
     # n = 40 and the 4-degree pitch pressures are noisier (docs/benchmarks.md, "Third round")
@@ -312,7 +320,7 @@ PRESETS: dict[str, dict[str, Any]] = {
                             wall_wetness=False, turbulence=False, density_diffusion=0.1,
                             density_diffusion_form="renormalised", density_gradient_correction="blended",
                             artificial_viscosity=0.0, hyperviscosity=0.01, filter_gradient_correction="blended",
-                            wall_dissipation="full", bulk_viscosity=0.0, edge_summation=0.0),
+                            vorticity_viscosity=0.0, wall_dissipation="full", bulk_viscosity=0.0, edge_summation=0.0),
     # the paper's baseline: simple repulsive boundary, no corrections, no turbulence
     "traditional": dict(_PAPER_WALLS, boundary="repulsive", density_correction_interval=0, kgc=False, kgc_continuity=False,
                         turbulence=False, density_diffusion=0.0, artificial_viscosity=0.02),
@@ -865,6 +873,7 @@ def validate(case: Case, memory_bytes: Optional[int] = None) -> Case:
     _fraction_range(f.riemann_limiter, "features.riemann_limiter", 0.0, 10.0)
     _fraction_range(f.edge_summation, "features.edge_summation", 0.0, 1.0)
     _fraction_range(f.hyperviscosity, "features.hyperviscosity", 0.0, 1.0)
+    _fraction_range(f.vorticity_viscosity, "features.vorticity_viscosity", 0.0, 1.0)
     # 3 held a released column at the CFL step, 6 did not (benchmarks.md, seventh round)
     _fraction_range(f.bulk_viscosity, "features.bulk_viscosity", 0.0, 3.0)
 

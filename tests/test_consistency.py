@@ -6,6 +6,7 @@ import taichi as ti
 
 import taichi_slosh as ts
 from helpers import free_oscillation_case, hydrostatic_case, surge_case
+from taichi_slosh.solver.frame import frame_at
 from taichi_slosh.theory import natural_frequency
 
 LATTICE_SUM = 0.99995   # sum_j W_ij dx^2 on a square lattice, h = 1.3 dx (VALIDATION.md 5)
@@ -208,10 +209,11 @@ def _by_particle(sim, field):
 
 def _still_lattice(**settings):
     """The small tank at rest with equal densities (p = 0 in the fluid) and no laminar
-    viscosity: what acts on the velocity is the dissipation alone (the bulk viscosity and the
-    hyperviscosity only where a test asks for them)."""
+    viscosity: what acts on the velocity is the dissipation alone (the bulk viscosity, the
+    hyperviscosity and the vorticity viscosity only where a test asks for them)."""
     settings.setdefault("bulk_viscosity", 0.0)
     settings.setdefault("hyperviscosity", 0.0)
+    settings.setdefault("vorticity_viscosity", 0.0)
     settings.setdefault("h_factor", 1.3)   # a support smaller than the default's leaves more complete ones in this tank
     case = hydrostatic_case(preset="consistent", dx=0.02, t_end=0.01, **settings)
     case.fluid.viscosity = 0.0
@@ -276,6 +278,84 @@ def test_the_wall_pairs_dissipation_has_no_friction_along_a_wall():
     assert lone["full"] < lone["slip"]
 
 
+def test_vorticity_viscosity_damps_a_shear_at_nu_k2_and_spares_a_potential_flow():
+    # nu/2 sum m w^2: u = U sin(k y) has w = -U k cos(k y) and gets -nu k^2 u; a potential flow
+    # (a standing wave's u ~ grad cos(k x) cosh(k y)) has no vorticity and feels only the sums'
+    # error; the pair terms are antisymmetric and draw power from any flow
+    sim = _still_lattice(artificial_viscosity=0.0, vorticity_viscosity=0.01)
+    x = _by_particle(sim, sim.solver.fluid.x)
+    m = _by_particle(sim, sim.solver.fluid.mass)
+    rest = _acceleration_for(sim, np.zeros_like(x))
+    inside = interior(sim, margin=4.5 * sim.solver.h)[np.argsort(sim.solver.fluid.pid.to_numpy())]
+    assert inside.sum() > 20
+    nu = 0.01 * sim.solver.h * sim.sound_speed
+    k, U = 2 * np.pi / 0.2, 0.01
+    shear = np.column_stack([U * np.sin(k * x[:, 1]), np.zeros(len(x))])
+    a = _acceleration_for(sim, shear) - rest
+    exact = -nu * k**2 * shear[:, 0]
+    strong = inside & (np.abs(shear[:, 0]) > 0.5 * U)
+    assert np.abs(a[strong, 0] / exact[strong] - 1).max() < 0.2    # 0.83 here (k dx = 0.63)
+    assert np.abs(a[inside, 1]).max() < 1e-9 * np.abs(exact).max()
+    assert abs((m[:, None] * a).sum(axis=0)).max() < 1e-9 * (m * np.abs(a[:, 0])).sum()
+    assert (m[:, None] * shear * a).sum() < 0.0
+    kw = np.pi / sim.case.tank.length
+    wave = U * np.column_stack([-np.sin(kw * x[:, 0]) * np.cosh(kw * x[:, 1]), np.cos(kw * x[:, 0]) * np.sinh(kw * x[:, 1])])
+    spared = np.abs(_acceleration_for(sim, wave) - rest)[inside].max()
+    # against the acceleration a plain viscosity nu would give that field's shear: nu kw^2 U
+    assert spared < 0.01 * nu * kw**2 * U   # 1.2e-4 of it here
+
+
+def test_vorticity_viscosity_decays_a_box_vortex_at_two_nu_k2():
+    # psi = A sin(pi x / L) sin(pi y / H) in the still tank (free-slip walls, a flat surface):
+    # a viscosity nu takes its kinetic energy at 2 nu (kx^2 + ky^2) on top of what the scheme
+    # itself takes (2.3 per second at this resolution)
+    rates = {}
+    for beta in (0.0, 0.01):
+        case = hydrostatic_case(preset="consistent", dx=0.03, t_end=1.0, vorticity_viscosity=beta)
+        case.fluid.viscosity = 0.0
+        sim = ts.Simulation(case)
+        sim.advance_to(0.1)
+        x = sim.solver.fluid.x.to_numpy()
+        L, H, A = sim.case.tank.length, sim.case.fluid_blocks[0].height, 0.002
+        vortex = A * np.pi * np.column_stack([np.sin(np.pi * x[:, 0] / L) * np.cos(np.pi * x[:, 1] / H) / H,
+                                              -np.cos(np.pi * x[:, 0] / L) * np.sin(np.pi * x[:, 1] / H) / L])
+        sim.solver.fluid.v.from_numpy(sim.solver.fluid.v.to_numpy() + vortex)
+        sim.refresh()
+        t0, kinetic = sim.t, []
+        for k in range(11):
+            sim.advance_to(t0 + 0.05 * k)
+            kinetic.append(sim.energy()["kinetic"])
+        rates[beta] = -np.polyfit(0.05 * np.arange(11), np.log(kinetic), 1)[0]
+    nu = 0.01 * sim.solver.h * sim.sound_speed
+    expected = 2 * nu * np.pi**2 * (1 / L**2 + 1 / H**2)
+    assert abs((rates[0.01] - rates[0.0]) / expected - 1) < 0.25   # 1.11 here
+
+
+def test_vorticity_viscosity_acts_on_the_inertial_frames_vorticity_in_a_pitching_tank():
+    # the solver works in the tank frame: fluid at rest in the inertial frame moves at
+    # -theta' z x r relative to the tank and has no vorticity to damp, while fluid turning with
+    # the tank has 2 theta' and is slowed toward rest (the torque opposes theta'). Twin runs
+    # give the term's own acceleration
+    sims = {}
+    for beta in (0.0, 0.01):
+        case = ts.apply_overrides(ts.load_case("pitch_pressure_4deg"), settings=dict(dx=0.04, vorticity_viscosity=beta))
+        case.numerics.snapshot_interval = 0.0
+        sims[beta] = ts.Simulation(case)
+    x = _by_particle(sims[0.01], sims[0.01].solver.fluid.x)
+    m = _by_particle(sims[0.01], sims[0.01].solver.fluid.mass)
+    r = x - np.array(sims[0.01].case.motion.centre)
+    spin = frame_at(sims[0.01].case, 0.0)[2]
+    assert spin < -0.1                     # rad/s, theta' at t = 0
+    torque = {}
+    for name, v in (("turning with the tank", np.zeros_like(x)),
+                    ("at rest", -spin * np.column_stack([-r[:, 1], r[:, 0]]))):
+        a = _acceleration_for(sims[0.01], v) - _acceleration_for(sims[0.0], v)
+        torque[name] = float((m * (r[:, 0] * a[:, 1] - r[:, 1] * a[:, 0])).sum())
+    assert torque["turning with the tank"] > 0.0      # 3.6 N m / m here
+    # exactly, also where the sums read a gradient short (the tank's turn goes through the same sums)
+    assert abs(torque["at rest"]) < 1e-9 * torque["turning with the tank"]
+
+
 def test_bulk_viscosity_is_zeta_grad_div_v_and_spares_a_rotation():
     # p + zeta drho/dt is a bulk viscosity, a = zeta grad(div v). drho = sum_j m_j v_ij . grad W_ij
     # vanishes pair by pair for a rigid rotation (grad W lies along x_ij), so a vortex feels
@@ -320,13 +400,15 @@ def test_riemann_limiter_dissipates_slow_noise_at_third_order():
 def test_the_smoothed_correction_keeps_the_free_mode_near_its_own_speed_without_the_filter():
     """Without the (k h)^4 filter the reverse KGC's non-conservative part grows particle noise
     to over twice the wave's largest speed within 1-3 s (0.12 m fill, n = 12); with L smoothed
-    the particles stay near linear theory's, a omega / tanh(k H) at the surface."""
+    the particles stay near linear theory's, a omega / tanh(k H) at the surface. Both without the
+    vorticity viscosity, which also damps that noise (1.3 times the wave's speed with it)."""
     amplitude, L, H = 0.006, 0.3, 0.12
     surface_speed = amplitude * natural_frequency(L, H) / np.tanh(np.pi / L * H)
     largest = {}
     for smoothed in (False, True):
         case = ts.apply_overrides(free_oscillation_case(dx=H / 12, t_end=3.0, amplitude=amplitude),
-                               settings={"features.hyperviscosity": 0.0, "features.smoothed_correction": smoothed})
+                               settings={"features.hyperviscosity": 0.0, "features.vorticity_viscosity": 0.0,
+                                         "features.smoothed_correction": smoothed})
         sim = ts.Simulation(case)
         sim.advance_to(1.0)
         speeds = []

@@ -19,6 +19,7 @@ GradientSums = struct(
     # (with it, M and G above hold the wall pairs' shares until `finish`)
     laplacian_v=vector(DIM), laplacian_x=vector(DIM),
     fluid_M=matrix(DIM, DIM), fluid_G=matrix(DIM, DIM),
+    spin=float,           # theta', the tank's angular velocity: the vorticity viscosity acts on the absolute vorticity
 )
 
 ShepardSums = struct(mass=float, volume=float)   # sum m_j W_ij, sum V_j W_ij
@@ -45,11 +46,11 @@ class GradientCorrection:
     @ti.func
     def _add(self, s: ti.template(), V, x_ij, r2, gw, v_j, rho_j, fluid_pair: ti.template()):
         """One pair's share of the sums; gw = grad_i W_ij at distance sqrt(r2). With the
-        hyperviscosity, a fluid pair's M and G go into the fluid's own sums only (`finish` adds
-        them to the walls')."""
+        hyperviscosity or the vorticity viscosity, a fluid pair's M and G go into the fluid's own
+        sums only (`finish` adds them to the walls')."""
         M = V * gw.outer_product(-x_ij)
         G = V * (v_j - s.v).outer_product(gw)
-        if ti.static(fluid_pair and self.terms.hyperviscosity):
+        if ti.static(fluid_pair and self.terms.fluid_velocity_gradient):
             s.fluid_M += M
             s.fluid_G += G
         else:
@@ -122,13 +123,14 @@ class GradientCorrection:
                             G=ti.Matrix.zero(float, DIM, DIM), D=ti.Vector.zero(float, DIM), hydrostatic=hydrostatic,
                             support=self.kernel.value(0.0) * fl.mass[i] / fl.rho[i],
                             laplacian_v=ti.Vector.zero(float, DIM), laplacian_x=ti.Vector.zero(float, DIM),
-                            fluid_M=ti.Matrix.zero(float, DIM, DIM), fluid_G=ti.Matrix.zero(float, DIM, DIM))
+                            fluid_M=ti.Matrix.zero(float, DIM, DIM), fluid_G=ti.Matrix.zero(float, DIM, DIM),
+                            spin=frame.angular_velocity)
 
     @ti.func
     def finish(self, i, s: ti.template()):
         """L_i, grad rho, grad v and the Reynolds stress from the walked sums."""
         fl = self.fluid_set
-        if ti.static(self.terms.hyperviscosity):
+        if ti.static(self.terms.fluid_velocity_gradient):
             s.M += s.fluid_M
             s.G += s.fluid_G
         L = ti.Matrix.identity(float, DIM)
@@ -141,6 +143,17 @@ class GradientCorrection:
             L = self.blended_inverse(s.M)
         if ti.static(self.terms.correction_matrix):
             fl.L[i] = L
+        if ti.static(self.terms.vorticity_viscosity):
+            # w_i = sum_j V_j (u_j - u_i) x L_i grad W over the fluid (free-slip walls shed none),
+            # -curl u, of u = v + theta' z x x, the velocity in the inertial frame, in which an ideal
+            # fluid started at rest has none. The tank's rotation goes through the same sum
+            # (theta' J sum_j V_j (x_j - x_i) (x) grad W, J = z x), so that fluid at rest has w = 0 also
+            # where the sum reads a gradient short, at the surface (terms.vorticity_viscosity)
+            G = s.fluid_G
+            if ti.static(self.terms.rotation):
+                G += s.spin * ti.Matrix([[0.0, -1.0], [1.0, 0.0]]) @ s.fluid_M.transpose()
+            G = G @ L.transpose()
+            fl.vorticity[i] = G[0, 1] - G[1, 0]
         if ti.static(self.terms.kgc):
             fl.support_sum[i] = s.support
         if ti.static(self.terms.density_gradient):

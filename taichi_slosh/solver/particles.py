@@ -46,6 +46,7 @@ class TermSet:
     wall_slip_jump: bool         # in wall pairs it sees a free-slip image tangentially
     bulk_viscosity: bool         # the momentum's pressure carries zeta drho/dt
     hyperviscosity: bool         # -nu4 lap(lap v) against particle noise
+    vorticity_viscosity: bool    # a viscosity on the (absolute) vorticity alone
     motion: bool                 # tank-frame body force of a moving tank
     rotation: bool               # its rotational part
     baffles: bool                # baffle crossing check
@@ -84,6 +85,7 @@ class TermSet:
             riemann_dissipation=f.riemann_limiter > 0,
             reconstructed_jump=f.viscosity_jump == "reconstructed" and dissipates,
             hyperviscosity=f.hyperviscosity > 0,
+            vorticity_viscosity=f.vorticity_viscosity > 0,
             wall_normal_jump=f.wall_dissipation == "normal" and dissipates,
             wall_slip_jump=f.wall_dissipation == "slip" and dissipates,
             bulk_viscosity=f.bulk_viscosity > 0,
@@ -96,12 +98,18 @@ class TermSet:
     @property
     def correction_matrix(self) -> bool:
         """Whether L_i is computed."""
-        return self.kgc or self.reverse_kgc or self.density_gradient
+        return self.kgc or self.reverse_kgc or self.density_gradient or self.vorticity_viscosity
 
     @property
     def velocity_gradient(self) -> bool:
         """Whether grad v is computed (the eddy viscosity, the reconstructed jump)."""
         return self.turbulence or self.reconstructed_jump
+
+    @property
+    def fluid_velocity_gradient(self) -> bool:
+        """Whether the gradient pass keeps the fluid pairs' own M and grad v sums (the
+        hyperviscosity's linear part, the vorticity)."""
+        return self.hyperviscosity or self.vorticity_viscosity
 
     @property
     def antisymmetric_momentum(self) -> bool:
@@ -165,6 +173,10 @@ class FluidParticles:
         if terms.hyperviscosity:
             self.laplacian_v = ti.Vector.field(DIM, float)   # lap v_i over the fluid (Morris), for lap(lap v)
             momentum_partner.append(self.laplacian_v)
+        if terms.vorticity_viscosity:
+            # -(curl v + 2 theta') from the fluid's corrected grad v (corrections.GradientCorrection.finish)
+            self.vorticity = ti.field(float)
+            momentum_partner.append(self.vorticity)
         if momentum_partner:
             ti.root.dense(ti.i, n).place(*momentum_partner)
         if terms.reconstructed_jump:

@@ -36,6 +36,7 @@ class Rates:
         self.av_alpha = f.artificial_viscosity
         self.riemann_eta = f.riemann_limiter
         self.nu4 = f.hyperviscosity * self.h**3 * sound_speed
+        self.nu_vorticity = f.vorticity_viscosity * self.h * sound_speed
         self.zeta = bulk_viscosity(case, sound_speed)
         self.centre = tuple(float(v) for v in case.motion.centre)
         self.continuity = _Continuity(self)
@@ -243,6 +244,12 @@ class _Momentum(_RateTask):
         if ti.static(rt.terms.hyperviscosity):
             k = physics.laplacian_weight(1.0, x_ij, grad_w, reciprocal)
             term += physics.hyperviscosity(rt.nu4, k, fl.laplacian_v[i], fl.laplacian_v[j])
+        if ti.static(rt.terms.vorticity_viscosity):
+            L_i = s.L   # the reverse KGC's L_i, as the vorticity took it
+            if ti.static(not rt.terms.reverse_kgc):
+                L_i, L_j = fl.L[i], fl.L[j]
+            term += physics.vorticity_viscosity(rt.nu_vorticity, fl.vorticity[i], s.inverse_rho, L_i @ grad_w,
+                                                fl.vorticity[j], fl.inverse_rho[j], L_j @ grad_w)
         return term
 
     @ti.func

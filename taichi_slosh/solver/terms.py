@@ -128,6 +128,16 @@ def hyperviscosity(nu4, k_ij, laplacian_i, laplacian_j):
 
 
 @ti.func
+def vorticity_viscosity(nu, vorticity_i, inverse_rho_i, corrected_i, vorticity_j, inverse_rho_j, corrected_j):
+    """P_ij of a_i = sum_j m_j P_ij = -(1 / m_i) d/dv_i of nu/2 sum_k m_k w_k^2, with
+    w_k = sum_j V_j (v_j - v_k) x L_k grad W_kj: a viscosity on the vorticity alone, exactly
+    dissipative and antisymmetric. A potential flow (a wave) has no vorticity to damp, so it
+    feels this only through the sums' error; corrected_i = L_i grad W_ij."""
+    return nu * (vorticity_i * inverse_rho_j * ti.Vector([corrected_i[1], -corrected_i[0]])
+                 + vorticity_j * inverse_rho_i * ti.Vector([corrected_j[1], -corrected_j[0]]))
+
+
+@ti.func
 def strain_rate(grad_v):
     """Eq. (23): S = (grad v + grad v^T) / 2, grad_v[a, b] = dv_a/dx_b."""
     return 0.5 * (grad_v + grad_v.transpose())
