@@ -245,7 +245,8 @@ class _Momentum(_RateTask):
             k = physics.laplacian_weight(1.0, x_ij, grad_w, reciprocal)
             term += physics.hyperviscosity(rt.nu4, k, fl.laplacian_v[i], fl.laplacian_v[j])
         if ti.static(rt.terms.vorticity_viscosity):
-            L_i = s.L   # the reverse KGC's L_i, as the vorticity took it
+            L_i = s.L   # the reverse KGC's L_i, as the vorticity took it (not so with smoothed_correction,
+            # whose L_i replaces it after the vorticity: the pair is then not exactly the adjoint)
             if ti.static(not rt.terms.reverse_kgc):
                 L_i, L_j = fl.L[i], fl.L[j]
             term += physics.vorticity_viscosity(rt.nu_vorticity, fl.vorticity[i], s.inverse_rho, L_i @ grad_w,
