@@ -174,7 +174,8 @@ class FluidParticles:
             self.laplacian_v = ti.Vector.field(DIM, float)   # lap v_i over the fluid (Morris), for lap(lap v)
             momentum_partner.append(self.laplacian_v)
         if terms.vorticity_viscosity:
-            # -(curl v + 2 theta') from the fluid's corrected grad v (corrections.GradientCorrection.finish)
+            # minus the corrected curl of the inertial frame's velocity over the fluid
+            # (corrections.GradientCorrection.finish)
             self.vorticity = ti.field(float)
             momentum_partner.append(self.vorticity)
         if momentum_partner:
