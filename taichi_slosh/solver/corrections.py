@@ -87,16 +87,24 @@ class GradientCorrection:
         self._add(s, w.step_volume(b) * w.counted_share(b), x_ib, r2, gw, w.v[b], rho_b, False)
 
     @ti.func
+    def blend_weight(self, det, floor: ti.template()):
+        """The weight w of M^-1 in the reverse KGC's L = w M^-1 + (1 - w) I: with a floor, rising
+        linearly from 0 at det M = floor to 1 at `blend`; without, det / blend up to `blend`."""
+        w = 0.0
+        if ti.static(floor > 0.0):
+            w = ti.min(ti.max((det - floor) / (self.blend - floor), 0.0), 1.0)
+        else:
+            w = det / (det + ti.max(self.blend - det, 0.0))
+        return w
+
+    @ti.func
     def blended_inverse(self, M, floor: ti.template()):
         """Reverse KGC: M^-1 where the support is complete, going over to the identity as
-        det M falls below `blend` (a truncated support, a splash): w M^-1 + (1 - w) I, w
-        rising linearly from 0 at det M = floor to 1 at `blend`."""
+        det M falls below `blend` (a truncated support, a splash)."""
         det = M.determinant()
         L = ti.Matrix.identity(float, DIM)
         if det > 1e-12:
-            w = det / (det + ti.max(self.blend - det, 0.0))
-            if ti.static(floor > 0.0):
-                w = ti.min(ti.max((det - floor) / (self.blend - floor), 0.0), 1.0)
+            w = self.blend_weight(det, floor)
             L = w * M.inverse() + (1.0 - w) * ti.Matrix.identity(float, DIM)
         return L
 
@@ -143,15 +151,24 @@ class GradientCorrection:
                 L = s.M.inverse()
             else:
                 ti.atomic_add(self.status[status.KGC_FALLBACKS], 1.0)
-        elif ti.static(self.terms.correction_matrix):
-            L = self.blended_inverse(s.M, self.blend_floor)
+        L_gradient = L
+        if ti.static(self.terms.correction_matrix and not self.terms.kgc):
+            if ti.static(self.blend_floor > 0.0):
+                # the floor is the pressure pair's alone: the diffusion's grad rho (and the
+                # filter's linear part) would then read the wave's gradient short at the surface
+                det = s.M.determinant()
+                if det > 1e-12:
+                    inverse = s.M.inverse()
+                    I = ti.Matrix.identity(float, DIM)
+                    w = self.blend_weight(det, self.blend_floor)
+                    L = w * inverse + (1.0 - w) * I
+                    w = self.blend_weight(det, 0.0)
+                    L_gradient = w * inverse + (1.0 - w) * I
+            else:
+                L = self.blended_inverse(s.M, 0.0)
+                L_gradient = L
         if ti.static(self.terms.correction_matrix):
             fl.L[i] = L
-        # the floor is the pressure pair's alone: the diffusion's grad rho (and the filter's
-        # linear part) would then read the wave's gradient short at the surface
-        L_gradient = L
-        if ti.static(self.terms.correction_matrix and not self.terms.kgc and self.blend_floor > 0.0):
-            L_gradient = self.blended_inverse(s.M, 0.0)
         if ti.static(self.terms.vorticity_viscosity):
             # w_i = sum_j V_j (u_j - u_i) x L_i grad W over the fluid (free-slip walls shed none),
             # -curl u, of u = v + theta' z x x, the velocity in the inertial frame, in which an ideal
