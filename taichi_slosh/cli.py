@@ -393,5 +393,7 @@ def summary(sim, stats, out) -> str:
         if v:
             v = np.asarray(v)
             lines.append(f"  probe {name}: min {v.min():.4g}, max {v.max():.4g}, last {v[-1]:.4g}")
-    lines.append(f"  wrote {os.path.join(out, 'results.h5')}" + (f", {os.path.join(out, 'probes.png')}" if sim.series else ""))
+    written = [os.path.join(out, "results.h5")] + ([os.path.join(out, "probes.png")] if sim.series else [])
+    written += [w.path for w in sim.listeners if os.path.basename(getattr(w, "path", "")) == PARAVIEW_FILE]
+    lines.append(f"  wrote {', '.join(written)}")
     return "\n".join(lines)

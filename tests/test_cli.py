@@ -1,4 +1,5 @@
 """The command line: files written, bad input rejected before compilation, unstable runs."""
+import os
 import subprocess
 import sys
 
@@ -158,3 +159,15 @@ def test_a_pair_list_skin_outside_its_range_is_refused(capsys):
     assert "numerics.neighbour_skin: must lie in [0.0, 1.0], got 1.5" in capsys.readouterr().err
     assert main(["pitch", "--set", "neighbour_skin=-0.1"]) == 2
     assert "numerics.neighbour_skin: must lie in [0.0, 1.0], got -0.1" in capsys.readouterr().err
+
+
+def test_the_summary_names_every_file_the_run_wrote(tmp_path):
+    for extra, paraview in (((), True), (("--no-paraview",), False)):
+        out = tmp_path / ("with" if paraview else "without")
+        r = run_cli("free_oscillation", "--dx", "0.025", "--t-end", "0.05", "--out", str(out), *extra)
+        assert r.returncode == 0, r.stderr
+        wrote = [line for line in r.stdout.splitlines() if line.strip().startswith("wrote ")][-1]
+        named = {os.path.basename(p.strip()) for p in wrote.strip()[len("wrote "):].split(",")}
+        assert named == {"results.h5", "probes.png"} | ({"particles.vtkhdf"} if paraview else set())
+        assert all((out / name).is_file() for name in named)
+        assert (out / "particles.vtkhdf").is_file() == paraview
