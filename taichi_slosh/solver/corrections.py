@@ -104,9 +104,12 @@ class GradientCorrection:
         det = M.determinant()
         L = ti.Matrix.identity(float, DIM)
         if det > 1e-12:
-            w = self.blend_weight(det, floor)
-            L = w * M.inverse() + (1.0 - w) * ti.Matrix.identity(float, DIM)
+            L = self.toward_identity(M.inverse(), self.blend_weight(det, floor))
         return L
+
+    @ti.func
+    def toward_identity(self, inverse, w):
+        return w * inverse + (1.0 - w) * ti.Matrix.identity(float, DIM)
 
     @ti.func
     def linear_part_matrix(self, M, L, inverse: ti.template()):
@@ -153,20 +156,15 @@ class GradientCorrection:
                 ti.atomic_add(self.status[status.KGC_FALLBACKS], 1.0)
         L_gradient = L
         if ti.static(self.terms.correction_matrix and not self.terms.kgc):
-            if ti.static(self.blend_floor > 0.0):
-                # the floor is the pressure pair's alone: the diffusion's grad rho (and the
-                # filter's linear part) would then read the wave's gradient short at the surface
-                det = s.M.determinant()
-                if det > 1e-12:
-                    inverse = s.M.inverse()
-                    I = ti.Matrix.identity(float, DIM)
-                    w = self.blend_weight(det, self.blend_floor)
-                    L = w * inverse + (1.0 - w) * I
-                    w = self.blend_weight(det, 0.0)
-                    L_gradient = w * inverse + (1.0 - w) * I
-            else:
-                L = self.blended_inverse(s.M, 0.0)
+            det = s.M.determinant()
+            if det > 1e-12:
+                inverse = s.M.inverse()
+                L = self.toward_identity(inverse, self.blend_weight(det, self.blend_floor))
                 L_gradient = L
+                if ti.static(self.blend_floor > 0.0):
+                    # the floor is the pressure pair's alone: the diffusion's grad rho (and the
+                    # filter's linear part) would then read the wave's gradient short at the surface
+                    L_gradient = self.toward_identity(inverse, self.blend_weight(det, 0.0))
         if ti.static(self.terms.correction_matrix):
             fl.L[i] = L
         if ti.static(self.terms.vorticity_viscosity):
